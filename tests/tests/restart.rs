@@ -25,7 +25,7 @@ fn resumed_run_matches_continuous_run_bit_for_bit() {
         std::fs::read(checkpoint::latest(&first.out).expect("a checkpoint at the end")).unwrap();
     let resumed_from = checkpoint::decode(&bytes).unwrap();
     assert_eq!(
-        resumed_from.0, half.state,
+        resumed_from.state, half.state,
         "the checkpoint holds exactly the final state"
     );
     let rest = run(

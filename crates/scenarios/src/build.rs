@@ -12,6 +12,8 @@ pub struct Built {
     pub state: State,
     pub n_fluid: usize,
     pub n_wall: usize,
+    /// The particles of each body (ids after the walls'), in the scene's order.
+    pub bodies: Vec<Vec<coupling::BodyParticle>>,
 }
 
 impl Built {
@@ -113,7 +115,12 @@ pub fn build(scene: &Scene, dp: Option<f64>) -> Result<Built, crate::validate::S
                 vertical_only: z.vertical_only,
             })
             .collect(),
-        ghost: g.walls.iter().map(|w| w.ghost).collect(),
+        ghost: g
+            .walls
+            .iter()
+            .chain(g.bodies.iter().flatten())
+            .map(|w| w.ghost)
+            .collect(),
     };
     model.guard.dt_min = ph.dt_min_ratio * model.dt_initial();
     for k in 0..2 {
@@ -132,19 +139,35 @@ pub fn build(scene: &Scene, dp: Option<f64>) -> Result<Built, crate::validate::S
     for (i, w) in g.walls.iter().enumerate() {
         p.push(w.pos, [0.0; 3], ph.rho0 as f32, Kind::Wall, i as u32);
     }
+    let mut bodies = vec![];
+    let mut next_id = g.walls.len() as u32;
+    for (b, parts) in g.bodies.iter().enumerate() {
+        if parts.is_empty() {
+            return Err(crate::validate::SceneError::Range {
+                field: format!("bodies[{b}].shape"),
+                value: "no particles".into(),
+                allowed: format!("a shape that holds at least one particle at dp = {dp}"),
+            });
+        }
+        let mut list = vec![];
+        for w in parts {
+            p.push(w.pos, [0.0; 3], ph.rho0 as f32, Kind::Body, next_id);
+            list.push(coupling::BodyParticle {
+                id: next_id,
+                reference: w.pos,
+                ghost: w.ghost,
+            });
+            next_id += 1;
+        }
+        bodies.push(list);
+    }
     for (i, (x, top)) in g.fluid.iter().zip(&g.fluid_top).enumerate() {
         let rho = if ph.hydrostatic_init {
             eos.density(ph.rho0 * gabs * (top - x[2]).max(0.0))
         } else {
             ph.rho0
         };
-        p.push(
-            *x,
-            [0.0; 3],
-            rho as f32,
-            Kind::Fluid,
-            (g.walls.len() + i) as u32,
-        );
+        p.push(*x, [0.0; 3], rho as f32, Kind::Fluid, next_id + i as u32);
     }
     let state = State {
         time: 0.0,
@@ -157,6 +180,7 @@ pub fn build(scene: &Scene, dp: Option<f64>) -> Result<Built, crate::validate::S
     Ok(Built {
         n_fluid: g.fluid.len(),
         n_wall: g.walls.len(),
+        bodies,
         scene,
         model,
         state,
@@ -166,7 +190,8 @@ pub fn build(scene: &Scene, dp: Option<f64>) -> Result<Built, crate::validate::S
 fn default_domain(g: &Generated, h: f64, dim: Dim) -> Aabb {
     let mut min = [f64::INFINITY; 3];
     let mut max = [f64::NEG_INFINITY; 3];
-    for x in g.fluid.iter().chain(g.walls.iter().map(|w| &w.pos)) {
+    let boundary = g.walls.iter().chain(g.bodies.iter().flatten());
+    for x in g.fluid.iter().chain(boundary.map(|w| &w.pos)) {
         for k in 0..3 {
             min[k] = min[k].min(x[k]);
             max[k] = max[k].max(x[k]);

@@ -1,6 +1,7 @@
 //! Checkpoints: a `State` plus the output counters, in a small self-describing binary file
 //! (a JSON header, then the raw little-endian particle arrays), so a restart is bit-exact.
 
+use coupling::CouplerState;
 use serde::{Deserialize, Serialize};
 use sph_core::{Kind, Particles, State};
 use std::path::{Path, PathBuf};
@@ -24,9 +25,20 @@ struct Header {
     first_removal_time: Option<f64>,
     n: usize,
     counters: Counters,
+    /// The body graph and coupling state of a scene with bodies.
+    #[serde(default)]
+    bodies: Option<CouplerState>,
 }
 
-pub fn encode(state: &State, counters: Counters) -> Vec<u8> {
+/// What a checkpoint holds: everything a resumed run needs to continue bit for bit.
+#[derive(Clone, Debug)]
+pub struct Saved {
+    pub state: State,
+    pub counters: Counters,
+    pub bodies: Option<CouplerState>,
+}
+
+pub fn encode(state: &State, counters: Counters, bodies: Option<CouplerState>) -> Vec<u8> {
     let p = &state.particles;
     let header = serde_json::to_vec(&Header {
         time: state.time,
@@ -36,6 +48,7 @@ pub fn encode(state: &State, counters: Counters) -> Vec<u8> {
         first_removal_time: state.first_removal_time,
         n: p.len(),
         counters,
+        bodies,
     })
     .expect("header serialises");
     let mut out = Vec::with_capacity(16 + header.len() + p.len() * 45);
@@ -59,7 +72,7 @@ pub fn encode(state: &State, counters: Counters) -> Vec<u8> {
     out
 }
 
-pub fn decode(bytes: &[u8]) -> Result<(State, Counters), String> {
+pub fn decode(bytes: &[u8]) -> Result<Saved, String> {
     let bad = |what: &str| format!("checkpoint is damaged or not a Spindrift checkpoint ({what})");
     if bytes.len() < 16 || &bytes[..8] != MAGIC {
         return Err(bad("magic"));
@@ -99,6 +112,7 @@ pub fn decode(bytes: &[u8]) -> Result<(State, Counters), String> {
         .map(|&k| match k {
             0 => Ok(Kind::Fluid),
             1 => Ok(Kind::Wall),
+            2 => Ok(Kind::Body),
             _ => Err(bad("particle kind")),
         })
         .collect::<Result<Vec<_>, _>>()?;
@@ -120,7 +134,11 @@ pub fn decode(bytes: &[u8]) -> Result<(State, Counters), String> {
         removed_out_of_domain: h.removed_out_of_domain,
         first_removal_time: h.first_removal_time,
     };
-    Ok((state, h.counters))
+    Ok(Saved {
+        state,
+        counters: h.counters,
+        bodies: h.bodies,
+    })
 }
 
 pub fn file_name(index: u64) -> String {
@@ -174,9 +192,10 @@ mod tests {
             next_vtk: 2,
             next_checkpoint: 1,
         };
-        let (back, cb) = decode(&encode(&s, c)).unwrap();
-        assert_eq!(back, s);
-        assert_eq!(cb, c);
+        let back = decode(&encode(&s, c, None)).unwrap();
+        assert_eq!(back.state, s);
+        assert_eq!(back.counters, c);
+        assert!(back.bodies.is_none());
         assert!(decode(b"nonsense").is_err());
     }
 }

@@ -18,6 +18,8 @@ pub struct Generated {
     pub fluid: Vec<[f64; 3]>,
     /// The top of the block each fluid particle came from (for hydrostatic initial density).
     pub fluid_top: Vec<f64>,
+    /// The boundary particles of each body, in the scene's order.
+    pub bodies: Vec<Vec<WallParticle>>,
 }
 
 /// Lattice coordinates min + (i + ½) dp, i in 0..n with n = round((max − min)/dp).
@@ -45,53 +47,12 @@ fn axes(dim: u32) -> &'static [usize] {
 pub fn generate(scene: &Scene, dp: f64) -> Generated {
     let mut g = Generated::default();
     for w in &scene.walls {
-        match w {
-            Wall::Tank {
-                min,
-                max,
-                layers,
-                open_top,
-            } => {
-                // No walls across a periodic axis: the fluid wraps there instead.
-                let per = scene
-                    .domain
-                    .as_ref()
-                    .map_or([false; 2], |d| [d.periodic_x, d.periodic_y]);
-                tank(
-                    &mut g,
-                    scene.dim,
-                    dp,
-                    *min,
-                    *max,
-                    *layers as i64,
-                    *open_top,
-                    per,
-                )
-            }
-            Wall::Box {
-                min,
-                max,
-                layers,
-                dry_faces,
-            } => solid_box(&mut g, scene.dim, dp, *min, *max, *layers, dry_faces),
-            Wall::Cylinder {
-                center,
-                radius,
-                z_min,
-                z_max,
-                layers,
-                closed_bottom,
-            } => cylinder(
-                &mut g,
-                scene.dim,
-                dp,
-                *center,
-                *radius,
-                (*z_min, *z_max),
-                *layers,
-                *closed_bottom,
-            ),
-        }
+        shape(&mut g, scene, dp, w);
+    }
+    for b in &scene.bodies {
+        let mut one = Generated::default();
+        shape(&mut one, scene, dp, &b.shape);
+        g.bodies.push(one.walls);
     }
     for b in &scene.fluid {
         let FluidBlock::Box { min, max } = b;
@@ -125,9 +86,55 @@ pub fn generate(scene: &Scene, dp: f64) -> Generated {
     g
 }
 
+/// Adds the particles of one wall or body shape to `g.walls`.
+fn shape(g: &mut Generated, scene: &Scene, dp: f64, w: &Wall) {
+    match w {
+        Wall::Tank {
+            min,
+            max,
+            layers,
+            open_top,
+        } => {
+            // No walls across a periodic axis: the fluid wraps there instead.
+            let per = scene
+                .domain
+                .as_ref()
+                .map_or([false; 2], |d| [d.periodic_x, d.periodic_y]);
+            tank(g, scene.dim, dp, *min, *max, *layers as i64, *open_top, per)
+        }
+        Wall::Box {
+            min,
+            max,
+            layers,
+            dry_faces,
+        } => solid_box(g, scene.dim, dp, *min, *max, *layers, dry_faces),
+        Wall::Cylinder {
+            center,
+            radius,
+            z_min,
+            z_max,
+            layers,
+            closed_bottom,
+        } => cylinder(
+            g,
+            scene.dim,
+            dp,
+            *center,
+            *radius,
+            (*z_min, *z_max),
+            *layers,
+            *closed_bottom,
+        ),
+    }
+}
+
 /// True where a point lies inside an obstacle (box or cylinder); fluid is not placed there.
 fn inside_solid(scene: &Scene, x: [f64; 3]) -> bool {
-    scene.walls.iter().any(|w| match w {
+    let shapes = scene
+        .walls
+        .iter()
+        .chain(scene.bodies.iter().map(|b| &b.shape));
+    shapes.into_iter().any(|w| match w {
         Wall::Tank { .. } => false,
         Wall::Box { min, max, .. } => axes(scene.dim)
             .iter()

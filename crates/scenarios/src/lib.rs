@@ -9,6 +9,7 @@
 #![allow(clippy::needless_range_loop)]
 
 pub mod bench;
+pub mod bodies;
 pub mod build;
 pub mod builtin;
 pub mod check;
@@ -22,5 +23,6 @@ pub mod runner;
 pub mod scene;
 pub mod summary;
 pub mod validate;
+pub mod validate_bodies;
 pub mod vtk;
 pub mod writer;

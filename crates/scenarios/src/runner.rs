@@ -2,13 +2,14 @@
 //! checkpoints, reports progress, and stops cleanly on an instability.
 
 use crate::build::Built;
-use crate::checkpoint::{self, Counters};
+use crate::checkpoint::{self, Counters, Saved};
 use crate::gauges;
 use crate::progress::Progress;
 use crate::summary::Summary;
 use crate::vtk::Frame;
 use crate::writer::{Msg, Writer};
-use sph_core::{step, Instability, Kind, Scratch, State};
+use coupling::{BodyRecord, Coupler};
+use sph_core::{step_with, BodyMotion, Instability, Kind, Scratch, State};
 use std::path::PathBuf;
 use std::time::Instant;
 
@@ -28,6 +29,8 @@ pub type Series = Vec<(f64, Vec<f64>)>;
 pub struct RunResult {
     pub summary: Summary,
     pub gauges: Vec<(String, Series)>,
+    /// Each body's records at the gauge times.
+    pub bodies: Vec<(String, Vec<BodyRecord>)>,
     pub state: State,
     pub instability: Option<Instability>,
 }
@@ -36,23 +39,42 @@ pub struct RunResult {
 pub enum RunError {
     #[error("output: {0}")]
     Io(#[from] std::io::Error),
+    #[error(transparent)]
+    Scene(#[from] crate::validate::SceneError),
+    #[error("resume: {0}")]
+    Resume(String),
 }
 
 /// Runs `built` (from its initial state, or from `resume`) until the end time.
-pub fn run(
-    built: Built,
-    resume: Option<(State, Counters)>,
-    opts: &RunOptions,
-) -> Result<RunResult, RunError> {
+pub fn run(built: Built, resume: Option<Saved>, opts: &RunOptions) -> Result<RunResult, RunError> {
+    let mut coupler = crate::bodies::coupler(&built)?;
     let Built {
         scene,
         model,
         state: initial,
         n_fluid,
         n_wall,
+        bodies: _,
     } = built;
     let resumed = resume.is_some();
-    let (mut state, mut counters) = resume.unwrap_or((initial, Counters::default()));
+    let saved = resume.unwrap_or(Saved {
+        state: initial,
+        counters: Counters::default(),
+        bodies: None,
+    });
+    let (mut state, mut counters) = (saved.state, saved.counters);
+    if let Some(c) = coupler.as_mut() {
+        match (&saved.bodies, resumed) {
+            (Some(b), true) => c.load(b).map_err(|e| RunError::Resume(e.to_string()))?,
+            (None, true) => {
+                return Err(RunError::Resume(
+                    "the checkpoint holds no body state but the scene has bodies".into(),
+                ))
+            }
+            _ => c.place(&mut state.particles),
+        }
+    }
+    let body_names = coupler.as_ref().map_or(vec![], |c| c.names());
     let end = opts.until.unwrap_or(scene.end_time);
     std::fs::create_dir_all(&opts.out)?;
     if !resumed {
@@ -66,8 +88,15 @@ pub fn run(
         .iter()
         .map(|g| (g.name().to_string(), gauges::header(g)))
         .collect();
-    let writer = Writer::start(&opts.out, &specs, resumed.then_some(state.time))?;
+    let writer = Writer::start(
+        &opts.out,
+        &specs,
+        &body_names,
+        resumed.then_some(state.time),
+    )?;
     let mut series: Vec<(String, Series)> = specs.iter().map(|s| (s.0.clone(), vec![])).collect();
+    let mut body_series: Vec<(String, Vec<BodyRecord>)> =
+        body_names.iter().map(|n| (n.clone(), vec![])).collect();
     let mut scratch = Scratch::new(&model);
     let out = &scene.output;
     let (gi, vi, ci) = (
@@ -85,56 +114,75 @@ pub fn run(
     let mut progress = Progress::new(opts.progress, start_time, end);
     let mut instability = None;
 
-    let mut emit =
-        |state: &mut State, scratch: &mut Scratch, counters: &mut Counters, force_ckpt: bool| {
-            if state.time >= counters.next_gauge as f64 * gi - 1e-12 {
-                scratch.ensure_sorted(state);
-                let rows: Vec<Vec<f64>> = scene
-                    .gauges
-                    .iter()
-                    .map(|g| gauges::sample(g, &model, &scratch.grid, &state.particles))
-                    .collect();
-                for (s, r) in series.iter_mut().zip(&rows) {
-                    s.1.push((state.time, r.clone()));
+    let mut emit = |state: &mut State,
+                    scratch: &mut Scratch,
+                    counters: &mut Counters,
+                    coupler: Option<&Coupler>,
+                    force_ckpt: bool| {
+        if state.time >= counters.next_gauge as f64 * gi - 1e-12 {
+            if let Some(c) = coupler {
+                let recs = c.records(state.time);
+                for (s, r) in body_series.iter_mut().zip(&recs) {
+                    s.1.push(*r);
                 }
-                writer.send(Msg::Gauges {
-                    time: state.time,
-                    rows,
-                });
-                counters.next_gauge = (state.time / gi + 1e-9).floor() as u64 + 1;
-            }
-            if opts.vtk && vi > 0.0 && state.time >= counters.next_vtk as f64 * vi - 1e-12 {
-                let index = counters.next_vtk;
-                counters.next_vtk = (state.time / vi + 1e-9).floor() as u64 + 1;
-                writer.send(Msg::Vtk {
-                    index,
-                    frame: Frame::capture(&model, state),
+                writer.send(Msg::Bodies {
+                    rows: recs.iter().map(|r| r.csv_row()).collect(),
                 });
             }
-            let due = ci > 0.0
-                && state.time >= counters.next_checkpoint as f64 * ci - 1e-12
-                && state.time > 0.0;
-            if due || force_ckpt {
-                let index = counters.next_checkpoint.max(1);
-                counters.next_checkpoint = if ci > 0.0 {
-                    (state.time / ci + 1e-9).floor() as u64 + 1
-                } else {
-                    index + 1
-                };
-                let c = *counters;
-                writer.send(Msg::Checkpoint {
-                    index,
-                    bytes: checkpoint::encode(state, c),
-                });
+            scratch.ensure_sorted(state);
+            let rows: Vec<Vec<f64>> = scene
+                .gauges
+                .iter()
+                .map(|g| gauges::sample(g, &model, &scratch.grid, &state.particles))
+                .collect();
+            for (s, r) in series.iter_mut().zip(&rows) {
+                s.1.push((state.time, r.clone()));
             }
-        };
+            writer.send(Msg::Gauges {
+                time: state.time,
+                rows,
+            });
+            counters.next_gauge = (state.time / gi + 1e-9).floor() as u64 + 1;
+        }
+        if opts.vtk && vi > 0.0 && state.time >= counters.next_vtk as f64 * vi - 1e-12 {
+            let index = counters.next_vtk;
+            counters.next_vtk = (state.time / vi + 1e-9).floor() as u64 + 1;
+            writer.send(Msg::Vtk {
+                index,
+                frame: Frame::capture(&model, state),
+            });
+        }
+        let due = ci > 0.0
+            && state.time >= counters.next_checkpoint as f64 * ci - 1e-12
+            && state.time > 0.0;
+        if due || force_ckpt {
+            let index = counters.next_checkpoint.max(1);
+            counters.next_checkpoint = if ci > 0.0 {
+                (state.time / ci + 1e-9).floor() as u64 + 1
+            } else {
+                index + 1
+            };
+            let c = *counters;
+            writer.send(Msg::Checkpoint {
+                index,
+                bytes: checkpoint::encode(state, c, coupler.map(|c| c.save())),
+            });
+        }
+    };
 
     if !resumed {
-        emit(&mut state, &mut scratch, &mut counters, false);
+        emit(
+            &mut state,
+            &mut scratch,
+            &mut counters,
+            coupler.as_ref(),
+            false,
+        );
     }
     while state.time < end - 1e-12 {
         let n = state.particles.len();
-        match step(&model, &mut state, &mut scratch) {
+        let bodies = coupler.as_mut().map(|c| c as &mut dyn BodyMotion);
+        match step_with(&model, &mut state, &mut scratch, bodies) {
             Ok(r) => {
                 steps += 1;
                 particle_steps += n as u128;
@@ -148,7 +196,13 @@ pub fn run(
             }
         }
         let last = state.time >= end - 1e-12;
-        emit(&mut state, &mut scratch, &mut counters, last);
+        emit(
+            &mut state,
+            &mut scratch,
+            &mut counters,
+            coupler.as_ref(),
+            last,
+        );
         progress.update(
             state.time,
             state.step,
@@ -162,7 +216,7 @@ pub fn run(
         let c = counters;
         writer.send(Msg::Checkpoint {
             index: c.next_checkpoint.max(1),
-            bytes: checkpoint::encode(&state, c),
+            bytes: checkpoint::encode(&state, c, coupler.as_ref().map(|c| c.save())),
         });
     }
     progress.finish();
@@ -199,6 +253,10 @@ pub fn run(
         removed_out_of_domain: state.removed_out_of_domain,
         warnings,
         error: instability.as_ref().map(|e| e.to_string()),
+        bodies: body_series
+            .iter()
+            .map(|(n, r)| crate::summary::BodySummary::of(n, r, coupler.as_ref()))
+            .collect(),
     };
     std::fs::write(
         opts.out.join("summary.json"),
@@ -216,6 +274,7 @@ pub fn run(
     Ok(RunResult {
         summary,
         gauges: series,
+        bodies: body_series,
         state,
         instability,
     })

@@ -25,6 +25,11 @@ pub struct Scene {
     pub walls: Vec<Wall>,
     #[serde(default)]
     pub damping: Vec<Damping>,
+    /// Rigid bodies coupled to the fluid (none: no coupling cost).
+    #[serde(default)]
+    pub bodies: Vec<Body>,
+    #[serde(default)]
+    pub coupling: Coupling,
     #[serde(default)]
     pub gauges: Vec<Gauge>,
     #[serde(default)]
@@ -258,6 +263,120 @@ impl Default for Output {
             vtk_interval: 0.1,
             gauge_interval: 0.01,
             checkpoint_interval: 0.0,
+        }
+    }
+}
+
+/// A rigid body: its boundary particles (`shape`, a `box` or `cylinder` as in `walls`), its mass
+/// and how it is held. In 2-D, masses and inertias are per metre of width (kg/m, kg·m²/m), as the
+/// fluid's, and loads come out per metre.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Body {
+    pub name: String,
+    pub shape: Wall,
+    pub mass: BodyMass,
+    #[serde(default)]
+    pub joint: Joint,
+    /// Linear spring–damper lines from the body to the ground (a simple mooring).
+    #[serde(default)]
+    pub moorings: Vec<MooringLine>,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, rename_all = "snake_case")]
+pub enum BodyMass {
+    /// A uniform solid of this density (kg/m³) filling the shape: mass, centre and inertia
+    /// follow from the shape.
+    Density(f64),
+    /// Given: mass (kg), centre of mass (m) and principal moments of inertia about it along x, y,
+    /// z (kg·m²).
+    Explicit {
+        mass: f64,
+        com: [f64; 3],
+        inertia: [f64; 3],
+    },
+}
+
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, rename_all = "snake_case")]
+pub enum Joint {
+    /// Held still; the fluid load on it is still measured (a fixed cylinder).
+    #[default]
+    Fixed,
+    /// Free in all six degrees of freedom (a floating body).
+    Free {
+        #[serde(default)]
+        velocity: [f64; 3],
+    },
+    /// A revolute joint to the ground through `point` along `axis`, with a torsional spring:
+    /// `stiffness` (N·m/rad) or `frequency` (Hz, k = (2πf)² I about the axis, the paper's rule);
+    /// `damping` (N·m·s/rad); the body starts turned by `initial_angle` (rad).
+    Hinge {
+        point: [f64; 3],
+        axis: [f64; 3],
+        #[serde(default)]
+        stiffness: Option<f64>,
+        #[serde(default)]
+        frequency: Option<f64>,
+        #[serde(default)]
+        damping: f64,
+        #[serde(default)]
+        initial_angle: f64,
+    },
+    /// Moves as prescribed: a sinusoidal translation (a piston wavemaker) with a start-up ramp.
+    Prescribed {
+        direction: [f64; 3],
+        /// Stroke amplitude (m): the paddle moves ± this.
+        amplitude: f64,
+        period: f64,
+        #[serde(default)]
+        phase: f64,
+        /// Seconds over which the amplitude grows from zero.
+        #[serde(default)]
+        ramp: f64,
+    },
+}
+
+/// A line of stiffness `stiffness` (N/m) and damping (N·s/m) from `fairlead` (on the body, at
+/// its starting position) to the fixed `anchor`, with `rest_length` (m).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MooringLine {
+    pub fairlead: [f64; 3],
+    pub anchor: [f64; 3],
+    pub stiffness: f64,
+    #[serde(default)]
+    pub damping: f64,
+    #[serde(default)]
+    pub rest_length: f64,
+}
+
+/// Settings of the fluid–body coupling.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Coupling {
+    /// dt is at most this fraction of the shortest natural period of the body graph.
+    pub period_fraction: f64,
+    /// Substeps of the body solver per fluid step (half-step).
+    pub substeps: u32,
+    /// Stop the run when the energy of fluid and bodies grows with no work put in.
+    pub energy_watch: bool,
+    /// Steps between energy checks.
+    pub energy_every: u64,
+    /// The energy gain that stops the run (J; J/m in 2-D); default: the bodies' initial kinetic
+    /// and spring energy plus Σ m|g|dp.
+    pub energy_tolerance: Option<f64>,
+}
+
+impl Default for Coupling {
+    fn default() -> Self {
+        Coupling {
+            period_fraction: 0.02,
+            substeps: 4,
+            energy_watch: true,
+            energy_every: 10,
+            energy_tolerance: None,
         }
     }
 }

@@ -27,4 +27,44 @@ pub struct Summary {
     pub warnings: Vec<String>,
     /// Set when the run stopped on an instability.
     pub error: Option<String>,
+    /// Per body: the extremes of its record (at the gauge times).
+    #[serde(default)]
+    pub bodies: Vec<BodySummary>,
+}
+
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct BodySummary {
+    pub name: String,
+    /// Largest and smallest horizontal fluid force Fx (N; N/m in 2-D).
+    pub fx_max: f64,
+    pub fx_min: f64,
+    /// Largest |angle| of its hinge (rad), zero without one.
+    pub angle_max: f64,
+    /// Largest excursion of the centre of mass from its start (m).
+    pub displacement_max: f64,
+    /// Largest energy gain without input the watch saw (J; J/m in 2-D).
+    pub energy_gain_max: f64,
+}
+
+impl BodySummary {
+    pub fn of(name: &str, r: &[coupling::BodyRecord], c: Option<&coupling::Coupler>) -> Self {
+        let start = r.first().map(|r| r.com);
+        BodySummary {
+            name: name.to_string(),
+            fx_max: r
+                .iter()
+                .map(|r| r.fluid.force.x)
+                .fold(f64::NEG_INFINITY, f64::max),
+            fx_min: r
+                .iter()
+                .map(|r| r.fluid.force.x)
+                .fold(f64::INFINITY, f64::min),
+            angle_max: r.iter().map(|r| r.angle.abs()).fold(0.0, f64::max),
+            displacement_max: r
+                .iter()
+                .map(|r| start.map_or(0.0, |s| (r.com - s).length()))
+                .fold(0.0, f64::max),
+            energy_gain_max: c.map_or(0.0, |c| c.watch().max_gain),
+        }
+    }
 }

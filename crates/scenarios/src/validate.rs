@@ -43,7 +43,12 @@ pub fn load(path: &std::path::Path) -> Result<Scene, SceneError> {
     parse(&text)
 }
 
-fn range(field: impl Into<String>, value: f64, ok: bool, allowed: &str) -> Result<(), SceneError> {
+pub(crate) fn range(
+    field: impl Into<String>,
+    value: f64,
+    ok: bool,
+    allowed: &str,
+) -> Result<(), SceneError> {
     if ok && value.is_finite() {
         Ok(())
     } else {
@@ -55,7 +60,7 @@ fn range(field: impl Into<String>, value: f64, ok: bool, allowed: &str) -> Resul
     }
 }
 
-fn finite3(field: &str, v: [f64; 3]) -> Result<(), SceneError> {
+pub(crate) fn finite3(field: &str, v: [f64; 3]) -> Result<(), SceneError> {
     for (k, x) in v.iter().enumerate() {
         range(format!("{field}[{k}]"), *x, true, "a finite number (m)")?;
     }
@@ -200,77 +205,9 @@ pub fn validate(s: &Scene) -> Result<(), SceneError> {
         ordered(&format!("fluid[{i}].box"), *min, *max, s.dim)?;
     }
     for (i, w) in s.walls.iter().enumerate() {
-        match w {
-            Wall::Tank {
-                min, max, layers, ..
-            } => {
-                ordered(&format!("walls[{i}].tank"), *min, *max, s.dim)?;
-                range(
-                    format!("walls[{i}].tank.layers"),
-                    *layers as f64,
-                    (1..=20).contains(layers),
-                    "1 ≤ layers ≤ 20",
-                )?;
-            }
-            Wall::Box {
-                min,
-                max,
-                layers,
-                dry_faces,
-            } => {
-                ordered(&format!("walls[{i}].box"), *min, *max, s.dim)?;
-                if let Some(l) = layers {
-                    range(
-                        format!("walls[{i}].box.layers"),
-                        *l as f64,
-                        (1..=20).contains(l),
-                        "1 ≤ layers ≤ 20",
-                    )?;
-                }
-                for (j, f) in dry_faces.iter().enumerate() {
-                    if !["-x", "+x", "-y", "+y", "-z", "+z"].contains(&f.as_str()) {
-                        return Err(SceneError::Range {
-                            field: format!("walls[{i}].box.dry_faces[{j}]"),
-                            value: format!("{f:?}"),
-                            allowed: "one of \"-x\", \"+x\", \"-y\", \"+y\", \"-z\", \"+z\"".into(),
-                        });
-                    }
-                }
-            }
-            Wall::Cylinder {
-                center,
-                radius,
-                z_min,
-                z_max,
-                layers,
-                ..
-            } => {
-                finite3(&format!("walls[{i}].cylinder.center"), *center)?;
-                range(
-                    format!("walls[{i}].cylinder.radius"),
-                    *radius,
-                    *radius >= s.dp,
-                    &format!("at least dp = {}", s.dp),
-                )?;
-                if s.dim == 3 {
-                    range(
-                        format!("walls[{i}].cylinder.z_max"),
-                        *z_max,
-                        z_max > z_min,
-                        &format!("greater than z_min = {z_min}"),
-                    )?;
-                }
-                if let Some(l) = layers {
-                    range(
-                        format!("walls[{i}].cylinder.layers"),
-                        *l as f64,
-                        (1..=20).contains(l),
-                        "1 ≤ layers ≤ 20",
-                    )?;
-                }
-            }
-        }
+        wall(&format!("walls[{i}]"), w, s)?;
     }
+    crate::validate_bodies::bodies(s)?;
     if let Some(d) = &s.domain {
         ordered("domain", d.min, d.max, s.dim)?;
         if s.dim == 2 && d.periodic_y {
@@ -350,6 +287,81 @@ pub fn validate(s: &Scene) -> Result<(), SceneError> {
         o.checkpoint_interval >= 0.0,
         "≥ 0 s (0 = only at the end)",
     )?;
+    Ok(())
+}
+
+/// Checks one wall (or body shape) under the field name `prefix`.
+pub(crate) fn wall(prefix: &str, w: &Wall, s: &Scene) -> Result<(), SceneError> {
+    match w {
+        Wall::Tank {
+            min, max, layers, ..
+        } => {
+            ordered(&format!("{prefix}.tank"), *min, *max, s.dim)?;
+            range(
+                format!("{prefix}.tank.layers"),
+                *layers as f64,
+                (1..=20).contains(layers),
+                "1 ≤ layers ≤ 20",
+            )?;
+        }
+        Wall::Box {
+            min,
+            max,
+            layers,
+            dry_faces,
+        } => {
+            ordered(&format!("{prefix}.box"), *min, *max, s.dim)?;
+            if let Some(l) = layers {
+                range(
+                    format!("{prefix}.box.layers"),
+                    *l as f64,
+                    (1..=20).contains(l),
+                    "1 ≤ layers ≤ 20",
+                )?;
+            }
+            for (j, f) in dry_faces.iter().enumerate() {
+                if !["-x", "+x", "-y", "+y", "-z", "+z"].contains(&f.as_str()) {
+                    return Err(SceneError::Range {
+                        field: format!("{prefix}.box.dry_faces[{j}]"),
+                        value: format!("{f:?}"),
+                        allowed: "one of \"-x\", \"+x\", \"-y\", \"+y\", \"-z\", \"+z\"".into(),
+                    });
+                }
+            }
+        }
+        Wall::Cylinder {
+            center,
+            radius,
+            z_min,
+            z_max,
+            layers,
+            ..
+        } => {
+            finite3(&format!("{prefix}.cylinder.center"), *center)?;
+            range(
+                format!("{prefix}.cylinder.radius"),
+                *radius,
+                *radius >= s.dp,
+                &format!("at least dp = {}", s.dp),
+            )?;
+            if s.dim == 3 {
+                range(
+                    format!("{prefix}.cylinder.z_max"),
+                    *z_max,
+                    z_max > z_min,
+                    &format!("greater than z_min = {z_min}"),
+                )?;
+            }
+            if let Some(l) = layers {
+                range(
+                    format!("{prefix}.cylinder.layers"),
+                    *l as f64,
+                    (1..=20).contains(l),
+                    "1 ≤ layers ≤ 20",
+                )?;
+            }
+        }
+    }
     Ok(())
 }
 

@@ -10,9 +10,22 @@ use std::path::{Path, PathBuf};
 use std::thread::JoinHandle;
 
 pub enum Msg {
-    Gauges { time: f64, rows: Vec<Vec<f64>> },
-    Vtk { index: u64, frame: Frame },
-    Checkpoint { index: u64, bytes: Vec<u8> },
+    Gauges {
+        time: f64,
+        rows: Vec<Vec<f64>>,
+    },
+    Vtk {
+        index: u64,
+        frame: Frame,
+    },
+    Checkpoint {
+        index: u64,
+        bytes: Vec<u8>,
+    },
+    /// One CSV row per body, in the order of the names given to `start`.
+    Bodies {
+        rows: Vec<String>,
+    },
 }
 
 pub struct Writer {
@@ -42,14 +55,16 @@ impl Writer {
     pub fn start(
         dir: &Path,
         gauges: &[(String, &'static str)],
+        bodies: &[String],
         resume_at: Option<f64>,
     ) -> std::io::Result<Self> {
         for sub in ["gauges", "vtk", "checkpoints"] {
             std::fs::create_dir_all(dir.join(sub))?;
         }
-        let mut files = vec![];
-        for (name, header) in gauges {
-            let path = dir.join("gauges").join(format!("{name}.csv"));
+        if !bodies.is_empty() {
+            std::fs::create_dir_all(dir.join("bodies"))?;
+        }
+        let open = |path: PathBuf, header: &str| -> std::io::Result<BufWriter<File>> {
             let f = if let Some(t) = resume_at {
                 truncate_csv(&path, t)?;
                 OpenOptions::new().append(true).create(true).open(&path)?
@@ -58,7 +73,19 @@ impl Writer {
                 writeln!(f, "{header}")?;
                 f
             };
-            files.push(BufWriter::new(f));
+            Ok(BufWriter::new(f))
+        };
+        let mut files = vec![];
+        for (name, header) in gauges {
+            files.push(open(
+                dir.join("gauges").join(format!("{name}.csv")),
+                header,
+            )?);
+        }
+        let mut body_files = vec![];
+        for name in bodies {
+            let path = dir.join("bodies").join(format!("{name}.csv"));
+            body_files.push(open(path, coupling::BodyRecord::HEADER)?);
         }
         let pvd = dir.join("vtk").join("particles.pvd");
         let mut frames = match resume_at {
@@ -82,6 +109,11 @@ impl Writer {
                             writeln!(f)?;
                         }
                     }
+                    Msg::Bodies { rows } => {
+                        for (f, row) in body_files.iter_mut().zip(rows) {
+                            writeln!(f, "{row}")?;
+                        }
+                    }
                     Msg::Vtk { index, frame } => {
                         let name = format!("particles_{index:05}.vtp");
                         vtk::write_vtp(&dir.join("vtk").join(&name), &frame)?;
@@ -102,7 +134,7 @@ impl Writer {
                     }
                 }
             }
-            for f in &mut files {
+            for f in files.iter_mut().chain(body_files.iter_mut()) {
                 f.flush()?;
             }
             Ok(())

@@ -51,6 +51,18 @@ impl Eos {
         }
     }
 
+    /// Elastic energy per unit mass stored by compression from ρ0 to ρ (J/kg): ∫ P/ρ² dρ, so
+    /// that kinetic, potential and elastic energy together are what the fluid conserves.
+    pub fn elastic_energy(&self, rho: f64) -> f64 {
+        match *self {
+            Eos::Linear { rho0, c0 } => c0 * c0 * ((rho / rho0).ln() + rho0 / rho - 1.0),
+            Eos::Tait { rho0, gamma, .. } => {
+                let r = rho / rho0;
+                self.b() / rho0 * ((r.powf(gamma - 1.0) - 1.0) / (gamma - 1.0) + 1.0 / r - 1.0)
+            }
+        }
+    }
+
     /// Local sound speed √(dP/dρ).
     pub fn sound_speed(&self, rho: f64) -> f64 {
         match *self {
@@ -156,6 +168,33 @@ mod tests {
             let drho = e.hydrostatic_drho(g, dz);
             let p = e.pressure(e.rho0() + drho);
             assert!((p - e.rho0() * g * dz).abs() < 1e-9 * p, "{e:?}");
+        }
+    }
+
+    #[test]
+    fn elastic_energy_is_the_work_of_compression() {
+        // dE/dρ = P/ρ², checked by central differences; zero and flat at ρ0.
+        for eos in [
+            Eos::Linear {
+                rho0: 1000.0,
+                c0: 30.0,
+            },
+            Eos::Tait {
+                rho0: 1000.0,
+                c0: 30.0,
+                gamma: 7.0,
+            },
+        ] {
+            assert_eq!(eos.elastic_energy(1000.0), 0.0);
+            for rho in [980.0, 1003.0, 1040.0] {
+                let d = 1e-3;
+                let de = (eos.elastic_energy(rho + d) - eos.elastic_energy(rho - d)) / (2.0 * d);
+                let want = eos.pressure(rho) / (rho * rho);
+                assert!(
+                    (de - want).abs() < 1e-6 * want.abs().max(1e-3),
+                    "{eos:?} {rho}"
+                );
+            }
         }
     }
 }

@@ -12,6 +12,8 @@ pub enum InstabilityKind {
     DensityHigh,
     DensityLow,
     DtCollapse,
+    /// A rigid body failed (see [`Instability::body`]).
+    Body,
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -28,10 +30,15 @@ pub struct Instability {
     /// Largest fluid speed at the failure (m/s) and the speed of sound, for the diagnosis.
     pub vmax: f64,
     pub c0: f64,
+    /// What the bodies reported, for [`InstabilityKind::Body`].
+    pub body: Option<Box<crate::bodies::BodyFailure>>,
 }
 
 impl Instability {
-    pub fn likely_cause(&self) -> &'static str {
+    pub fn likely_cause(&self) -> &str {
+        if let Some(b) = &self.body {
+            return &b.cause;
+        }
         if self.vmax * 10.0 > self.c0 && self.kind != InstabilityKind::NonFinite {
             return "the flow (up to {vmax} m/s) is faster than a tenth of the speed of sound \
                     (c0 = {c0} m/s): weak compressibility no longer holds; raise c0 or coefsound";
@@ -53,6 +60,7 @@ impl Instability {
                 "a huge acceleration: two particles nearly coincide or a particle crossed a wall; \
                  check the geometry near the position given and the wall layers (at least 2h thick)"
             }
+            InstabilityKind::Body => "a rigid body failed",
         }
     }
 }
@@ -79,16 +87,24 @@ impl fmt::Display for Instability {
                     self.value, self.limit
                 )
             }
+            InstabilityKind::Body => match &self.body {
+                Some(b) => format!("body '{}': {}", b.body, b.what),
+                None => "a rigid body failed".to_string(),
+            },
         };
         let [x, y, z] = self.position;
         let cause = self
             .likely_cause()
             .replace("{vmax}", &format!("{:.3}", self.vmax))
             .replace("{c0}", &format!("{:.3}", self.c0));
+        let at = match self.body {
+            Some(_) => "its centre of mass".to_string(),
+            None => format!("particle {}", self.particle_id),
+        };
         write!(
             f,
-            "unstable at t = {:.6} s (step {}): {what} at particle {} (x = {x:.4}, y = {y:.4}, z = {z:.4} m); likely cause: {cause}",
-            self.time, self.step, self.particle_id
+            "unstable at t = {:.6} s (step {}): {what} at {at} (x = {x:.4}, y = {y:.4}, z = {z:.4} m); likely cause: {cause}",
+            self.time, self.step
         )
     }
 }
@@ -136,6 +152,7 @@ pub fn check(model: &Model, p: &Particles, time: f64, step: u64) -> Result<(), I
         limit,
         vmax: max_speed(p),
         c0: model.c0(),
+        body: None,
     })
 }
 

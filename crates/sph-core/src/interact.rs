@@ -116,8 +116,12 @@ pub struct Packed {
     pub p_r: f32,
     pub inv_rho: f32,
     pub vol: f32,
-    pub fluid: u32,
+    /// The particle's [`Kind`] as a number (0 fluid).
+    pub kind: u32,
 }
+
+const FLUID: u32 = Kind::Fluid as u32;
+const BODY: u32 = Kind::Body as u32;
 
 /// Fills `out` from the particles and their pressures.
 pub fn pack(model: &Model, p: &Particles, press: &[f32], out: &mut Vec<Packed>) {
@@ -141,7 +145,7 @@ pub fn pack(model: &Model, p: &Particles, press: &[f32], out: &mut Vec<Packed>) 
                 p_r: press[i] / r,
                 inv_rho: 1.0 / r,
                 vol: mass / r,
-                fluid: (p.kind[i] == Kind::Fluid) as u32,
+                kind: p.kind[i] as u32,
             };
         });
 }
@@ -149,6 +153,10 @@ pub fn pack(model: &Model, p: &Particles, press: &[f32], out: &mut Vec<Packed>) 
 /// Computes the derivatives of every particle into `out` (resized to the particle count)
 /// from the packed neighbour data. `wall_visc` is the wall velocity the viscous term sees
 /// (no-slip mDBC), indexed like the particles, or empty when walls show their own velocity.
+///
+/// A body particle gets the acceleration its fluid neighbours exert on it (pressure and
+/// viscosity, no gravity): m·a summed over a body is the fluid force on it. Each pair term is
+/// the negative of the fluid particle's, so the force balances the fluid's momentum change.
 pub fn interact(
     model: &Model,
     grid: &Grid,
@@ -171,17 +179,18 @@ pub fn interact(
                     grid.fill_ranges(grid.coords(cell), ranges);
                     *last = cell;
                 }
-                *d = if pk[a].fluid != 0 {
-                    fluid(&c, rho0, pk, ranges, wall_visc, a)
-                } else if c.dbc
-                    && ranges
+                let near_fluid = || {
+                    ranges
                         .as_slice()
                         .iter()
                         .any(|r| grid.has_fluid(r.0 as usize, r.1 as usize))
-                {
-                    dbc_wall(&c, pk, ranges, a)
-                } else {
-                    Deriv::default()
+                };
+                *d = match pk[a].kind {
+                    FLUID => pair_sum::<false>(&c, rho0, pk, ranges, wall_visc, a),
+                    BODY if near_fluid() => pair_sum::<true>(&c, rho0, pk, ranges, wall_visc, a),
+                    BODY => Deriv::default(),
+                    _ if c.dbc && near_fluid() => dbc_wall(&c, pk, ranges, a),
+                    _ => Deriv::default(),
                 };
             },
         );
@@ -192,8 +201,11 @@ fn shift32(s: [f64; 3]) -> [f32; 3] {
     [s[0] as f32, s[1] as f32, s[2] as f32]
 }
 
+/// The pair sums of particle `a`: a fluid particle over all its neighbours, or (`BODY`) a body
+/// particle over its fluid neighbours only, with no diffusion and no gravity, seeing itself
+/// with the velocity the fluid's viscous term sees.
 #[inline(always)]
-fn fluid(
+fn pair_sum<const BODY: bool>(
     c: &PairConsts,
     rho0: f32,
     pk: &[Packed],
@@ -203,6 +215,11 @@ fn fluid(
 ) -> Deriv {
     let pa = pk[a];
     let (xa, va, rhoa) = (pa.x, pa.v, pa.rho);
+    let va_visc = if BODY && !wall_visc.is_empty() {
+        wall_visc[a]
+    } else {
+        va
+    };
     let mut acc = [0.0f32; 3];
     let mut drho_v = 0.0f32;
     let mut drho_d = 0.0f32;
@@ -231,6 +248,10 @@ fn fluid(
             for &b in &hits[..n] {
                 let b = b as usize;
                 let pb = &pk[b];
+                let fluid_b = pb.kind == FLUID;
+                if BODY && !fluid_b {
+                    continue;
+                }
                 let (rx, ry, rz) = (ox - pb.x[0], oy - pb.x[1], oz - pb.x[2]);
                 let r2 = rx * rx + ry * ry + rz * rz;
                 // The particle itself (r = 0) adds nothing to any sum; it is not a pair.
@@ -243,9 +264,8 @@ fn fluid(
                 let vr = vx * rx + vy * ry + vz * rz;
                 // Continuity: ρ_a Σ V_b v_ab·∇W, with ∇W = F r.
                 drho_v += pb.vol * vr * f;
-                let fluid_b = pb.fluid != 0;
                 let inv_r2e = 1.0 / (r2 + c.eta2);
-                if c.diff != 0.0 && fluid_b {
+                if !BODY && c.diff != 0.0 && fluid_b {
                     let mut drho = rhob - rhoa;
                     if c.fourtakas {
                         drho -= c.hydrostatic(rho0, rz);
@@ -253,7 +273,10 @@ fn fluid(
                     drho_d += pb.vol * drho * f * r2 * inv_r2e;
                 }
                 // Momentum: pressure plus Monaghan's artificial viscosity on approach.
-                let (vx, vy, vz, vr) = if fluid_b || wall_visc.is_empty() {
+                let (vx, vy, vz, vr) = if BODY {
+                    let (x, y, z) = (va_visc[0] - vb[0], va_visc[1] - vb[1], va_visc[2] - vb[2]);
+                    (x, y, z, x * rx + y * ry + z * rz)
+                } else if fluid_b || wall_visc.is_empty() {
                     (vx, vy, vz, vr)
                 } else {
                     let w = wall_visc[b];
@@ -283,12 +306,9 @@ fn fluid(
             }
         }
     }
+    let g = if BODY { [0.0; 3] } else { c.gravity };
     Deriv {
-        ace: [
-            acc[0] + c.gravity[0],
-            acc[1] + c.gravity[1],
-            acc[2] + c.gravity[2],
-        ],
+        ace: [acc[0] + g[0], acc[1] + g[1], acc[2] + g[2]],
         drho: rhoa * drho_v + c.diff * drho_d,
         visc,
         pairs,
@@ -307,7 +327,7 @@ fn dbc_wall(c: &PairConsts, pk: &[Packed], ranges: &Ranges, a: usize) -> Deriv {
         let s = shift32(s);
         let (ox, oy, oz) = (xa[0] - s[0], xa[1] - s[1], xa[2] - s[2]);
         for pb in &pk[start as usize..end as usize] {
-            if pb.fluid == 0 {
+            if pb.kind != FLUID {
                 continue;
             }
             let (rx, ry, rz) = (ox - pb.x[0], oy - pb.x[1], oz - pb.x[2]);

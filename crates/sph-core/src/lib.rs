@@ -15,6 +15,7 @@
 // Index loops over vector components read like the equations they implement.
 #![allow(clippy::needless_range_loop)]
 
+pub mod bodies;
 pub mod damping;
 pub mod eos;
 pub mod gauges;
@@ -28,6 +29,7 @@ pub mod particles;
 pub mod state;
 pub mod step;
 
+pub use bodies::{BodyFailure, BodyMotion, Stage};
 pub use damping::DampingZone;
 pub use eos::Eos;
 pub use gauges::{ElevationGauge, PointProbe};
@@ -37,4 +39,4 @@ pub use kernel::Wendland;
 pub use model::{Aabb, Diffusion, Dim, Model, WallTreatment};
 pub use particles::{Kind, Particles};
 pub use state::State;
-pub use step::{step, Scratch, StepReport};
+pub use step::{step, step_with, Scratch, StepReport};

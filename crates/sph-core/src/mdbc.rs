@@ -14,9 +14,12 @@ use rayon::prelude::*;
 const DET_LIMIT: f64 = 1e-3;
 
 /// Updates density (and, with no-slip, the velocity seen by the fluid) of every wall particle.
-/// `walls` holds the indices of the wall particles, `buf` is scratch of the same length.
+/// `walls` holds the indices of the wall particles, `buf` is scratch of the same length, and
+/// `ghost` the mirror vectors by particle id (the model's, or with moving bodies' turned).
+#[allow(clippy::too_many_arguments)]
 pub fn refresh_walls(
     model: &Model,
+    ghost: &[[f32; 3]],
     grid: &Grid,
     p: &mut Particles,
     walls: &[u32],
@@ -36,7 +39,7 @@ pub fn refresh_walls(
             .with_min_len(128)
             .for_each(|(out, &w)| {
                 let w = w as usize;
-                let g = model.ghost[p.id[w] as usize];
+                let g = ghost[p.id[w] as usize];
                 let vw = p.vel[w];
                 if g == [0.0; 3] {
                     *out = [rho0, vw[0], vw[1], vw[2]];

@@ -9,6 +9,16 @@ pub enum Kind {
     Fluid = 0,
     /// A fixed wall particle (DBC or mDBC).
     Wall = 1,
+    /// A boundary particle of a rigid body: a wall for the fluid, moved by the caller (the
+    /// `coupling` crate) and given the acceleration its fluid neighbours exert on it.
+    Body = 2,
+}
+
+impl Kind {
+    /// Walls and bodies: the particles mDBC gives a density.
+    pub fn is_boundary(self) -> bool {
+        self != Kind::Fluid
+    }
 }
 
 /// Positions are f64 so that long runs in large domains keep sub-micrometre resolution

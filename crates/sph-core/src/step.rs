@@ -2,6 +2,7 @@
 //! `ComputeStep_Sym`: the step uses the dt estimated by the previous step; each half evaluates
 //! the interactions once.
 
+use crate::bodies::{BodyFailure, BodyMotion, Stage};
 use crate::grid::Grid;
 use crate::guard::{self, Instability, InstabilityKind};
 use crate::interact::{interact, pack, Deriv, Packed};
@@ -22,6 +23,8 @@ pub struct Scratch {
     pub press: Vec<f32>,
     packed: Vec<Packed>,
     walls: Vec<u32>,
+    /// Indices of the body particles (a subset of `walls`), in the current order.
+    bodies: Vec<u32>,
     wall_buf: Vec<[f32; 4]>,
     /// No-slip mDBC: the wall velocity the viscous term sees (English et al. 2022 apply the
     /// mirrored velocity to viscosity only; continuity keeps the wall's own velocity).
@@ -62,7 +65,14 @@ impl Scratch {
         self.walls.clear();
         let p = &state.particles;
         self.walls
-            .extend((0..p.len() as u32).filter(|&i| p.kind[i as usize] == Kind::Wall));
+            .extend((0..p.len() as u32).filter(|&i| p.kind[i as usize].is_boundary()));
+        self.bodies.clear();
+        self.bodies.extend(
+            self.walls
+                .iter()
+                .copied()
+                .filter(|&i| p.kind[i as usize] == Kind::Body),
+        );
         self.sorted = true;
         dropped
     }
@@ -79,10 +89,11 @@ impl Scratch {
     }
 }
 
-fn refresh_boundary(model: &Model, s: &mut Scratch, p: &mut Particles) {
+fn refresh_boundary(model: &Model, ghost: &[[f32; 3]], s: &mut Scratch, p: &mut Particles) {
     if let WallTreatment::Mdbc { no_slip } = model.walls {
         mdbc::refresh_walls(
             model,
+            ghost,
             &s.grid,
             p,
             &s.walls,
@@ -139,7 +150,19 @@ fn dt_estimate(model: &Model, p: &Particles, d: &[Deriv]) -> (f64, u64) {
 /// Advances `state` by one step. On an instability the state is put back to the start of the
 /// step (the last good state) and the error says what happened.
 pub fn step(model: &Model, state: &mut State, s: &mut Scratch) -> Result<StepReport, Instability> {
+    step_with(model, state, s, None)
+}
+
+/// [`step`] with rigid bodies: `bodies` takes the fluid loads on the body particles and moves
+/// them in the predictor and in the corrector, and may limit dt or refuse the step.
+pub fn step_with(
+    model: &Model,
+    state: &mut State,
+    s: &mut Scratch,
+    mut bodies: Option<&mut dyn BodyMotion>,
+) -> Result<StepReport, Instability> {
     let dt = state.dt_next;
+    let t0 = state.time;
     let removed = s.ensure_sorted(state);
     let p = &mut state.particles;
     let n = p.len();
@@ -151,7 +174,7 @@ pub fn step(model: &Model, state: &mut State, s: &mut Scratch) -> Result<StepRep
     let dbc = model.walls == WallTreatment::Dbc;
 
     // Predictor.
-    refresh_boundary(model, s, p);
+    refresh_boundary(model, ghosts(model, &bodies), s, p);
     equation_of_state(model, p, &mut s.press);
     pack(model, p, &s.press, &mut s.packed);
     interact(model, &s.grid, &s.packed, &s.visc_vel, &mut s.deriv);
@@ -172,12 +195,20 @@ pub fn step(model: &Model, state: &mut State, s: &mut Scratch) -> Result<StepRep
                 }
                 *r += half * d.drho;
             }
-            Kind::Wall if dbc => *r = (*r + half * d.drho).max(rho0),
-            Kind::Wall => {}
+            Kind::Wall | Kind::Body if dbc => *r = (*r + half * d.drho).max(rho0),
+            Kind::Wall | Kind::Body => {}
         });
+    let fail = |e: BodyFailure| body_instability(model, e, t0 + dt, state.step + 1);
+    if let Some(b) = bodies.as_deref_mut() {
+        if let Err(e) = b.advance(Stage::Predictor, model, t0, dt, p, &s.bodies, &s.deriv) {
+            b.rollback();
+            restore(s, p);
+            return Err(fail(e));
+        }
+    }
 
     // Corrector, from the state at n with the derivatives at n + 1/2.
-    refresh_boundary(model, s, p);
+    refresh_boundary(model, ghosts(model, &bodies), s, p);
     equation_of_state(model, p, &mut s.press);
     pack(model, p, &s.press, &mut s.packed);
     interact(model, &s.grid, &s.packed, &s.visc_vel, &mut s.deriv);
@@ -207,11 +238,20 @@ pub fn step(model: &Model, state: &mut State, s: &mut Scratch) -> Result<StepRep
                     }
                     *r = rho_new;
                 }
-                Kind::Wall if dbc => *r = rho_new.max(rho0),
-                Kind::Wall => {}
+                Kind::Wall | Kind::Body if dbc => *r = rho_new.max(rho0),
+                Kind::Wall | Kind::Body => {}
             }
         });
     debug_assert_eq!(p.len(), n);
+    let mut dt_bodies = f64::INFINITY;
+    if let Some(b) = bodies.as_deref_mut() {
+        if let Err(e) = b.advance(Stage::Corrector, model, t0, dt, p, &s.bodies, &s.deriv) {
+            b.rollback();
+            restore(s, p);
+            return Err(fail(e));
+        }
+        dt_bodies = b.dt_limit();
+    }
     crate::damping::apply(&model.damping, dt, p);
 
     let report = StepReport {
@@ -219,9 +259,9 @@ pub fn step(model: &Model, state: &mut State, s: &mut Scratch) -> Result<StepRep
         pairs: pairs_p + pairs_c,
         removed,
     };
-    let dt_next = dt_p.min(dt_c);
+    let dt_next = dt_p.min(dt_c).min(dt_bodies);
     let time = state.time + dt;
-    let fail = guard::check(model, p, time, state.step + 1)
+    let failure = guard::check(model, p, time, state.step + 1)
         .err()
         .or_else(|| {
             (dt_next < model.guard.dt_min || !dt_next.is_finite()).then(|| {
@@ -236,21 +276,55 @@ pub fn step(model: &Model, state: &mut State, s: &mut Scratch) -> Result<StepRep
                     limit: model.guard.dt_min,
                     vmax: guard::max_speed(p),
                     c0: model.c0(),
+                    body: None,
                 }
             })
+        })
+        .or_else(|| {
+            let b = bodies.as_deref_mut()?;
+            b.finish(model, time, p).err().map(fail)
         });
-    if let Some(e) = fail {
-        // Back to the last good state: the start of this step, still in the same order.
-        p.pos.clone_from(&s.pos_pre);
-        p.vel.clone_from(&s.vel_pre);
-        p.rho.clone_from(&s.rho_pre);
-        s.sorted = true;
+    if let Some(e) = failure {
+        if let Some(b) = bodies {
+            b.rollback();
+        }
+        restore(s, p);
         return Err(e);
     }
     state.time = time;
     state.step += 1;
     state.dt_next = dt_next;
     Ok(report)
+}
+
+/// Back to the last good state: the start of this step, still in the same order.
+fn restore(s: &mut Scratch, p: &mut Particles) {
+    p.pos.clone_from(&s.pos_pre);
+    p.vel.clone_from(&s.vel_pre);
+    p.rho.clone_from(&s.rho_pre);
+    s.sorted = true;
+}
+
+fn ghosts<'a>(model: &'a Model, bodies: &'a Option<&mut dyn BodyMotion>) -> &'a [[f32; 3]] {
+    match bodies {
+        Some(b) => b.ghosts(),
+        None => &model.ghost,
+    }
+}
+
+fn body_instability(model: &Model, e: BodyFailure, time: f64, step: u64) -> Instability {
+    Instability {
+        kind: InstabilityKind::Body,
+        time,
+        step,
+        particle_id: u32::MAX,
+        position: e.position,
+        value: e.value,
+        limit: e.limit,
+        vmax: 0.0,
+        c0: model.c0(),
+        body: Some(Box::new(e)),
+    }
 }
 
 /// Index of the fluid particle with the largest acceleration.

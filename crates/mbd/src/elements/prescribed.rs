@@ -37,6 +37,8 @@ pub struct Sinusoid {
     amplitude: f64,
     frequency: f64,
     phase: f64,
+    /// Length of the start-up ramp (s); zero: none.
+    ramp: f64,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -55,6 +57,7 @@ impl Sinusoid {
             amplitude,
             frequency,
             phase,
+            ramp: 0.0,
         }
     }
 
@@ -68,15 +71,39 @@ impl Sinusoid {
             amplitude,
             frequency,
             phase,
+            ramp: 0.0,
         }
     }
 
+    /// Grows the amplitude from zero over `ramp` seconds as ½(1 − cos(π t/ramp)), so that a
+    /// wavemaker starts from rest without the velocity jump (and the transient) of a bare sine.
+    pub fn with_ramp(mut self, ramp: f64) -> Self {
+        self.ramp = ramp.max(0.0);
+        self
+    }
+
+    /// The ramp factor and its rate at t.
+    fn envelope(&self, t: f64) -> (f64, f64) {
+        if self.ramp <= 0.0 || t >= self.ramp {
+            return (1.0, 0.0);
+        }
+        let t = t.max(0.0);
+        let a = std::f64::consts::PI * t / self.ramp;
+        (
+            0.5 * (1.0 - a.cos()),
+            0.5 * std::f64::consts::PI / self.ramp * a.sin(),
+        )
+    }
+
     fn value(&self, t: f64) -> f64 {
-        self.amplitude * (TAU * self.frequency * t + self.phase).sin()
+        let (r, _) = self.envelope(t);
+        r * self.amplitude * (TAU * self.frequency * t + self.phase).sin()
     }
 
     fn rate(&self, t: f64) -> f64 {
-        self.amplitude * TAU * self.frequency * (TAU * self.frequency * t + self.phase).cos()
+        let (r, dr) = self.envelope(t);
+        let arg = TAU * self.frequency * t + self.phase;
+        self.amplitude * (dr * arg.sin() + r * TAU * self.frequency * arg.cos())
     }
 }
 
@@ -186,5 +213,24 @@ impl Element for Prescribed {
             reaction_torque: c.torque_about(s.position, s.com),
             ..JointState::default()
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ramped_rate_is_the_derivative_and_starts_from_rest() {
+        let s = Sinusoid::translation(DVec3::X, 0.05, 0.8, 0.3).with_ramp(2.5);
+        assert_eq!(s.value(0.0), 0.0);
+        assert!(s.rate(0.0).abs() < 1e-12);
+        for t in [0.1, 1.3, 2.49, 2.51, 4.0] {
+            let d = 1e-6;
+            let fd = (s.value(t + d) - s.value(t - d)) / (2.0 * d);
+            assert!((fd - s.rate(t)).abs() < 1e-7, "t = {t}");
+        }
+        let bare = Sinusoid::translation(DVec3::X, 0.05, 0.8, 0.3);
+        assert!((s.value(3.0) - bare.value(3.0)).abs() < 1e-15);
     }
 }

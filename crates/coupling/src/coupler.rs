@@ -1,0 +1,389 @@
+//! The coupled body motion: loads to the graph, kinematics back to the particles.
+
+use crate::attach::{Attachment, Table};
+use crate::energy::{fluid_energy, EnergyWatch};
+use crate::error::CouplingError;
+use crate::record::BodyRecord;
+use mbd::math::{DQuat, DVec3};
+use mbd::{BodyGraph, BodyId, ElementId, Snapshot, Support, Wrench};
+use serde::{Deserialize, Serialize};
+use sph_core::interact::Deriv;
+use sph_core::{BodyFailure, BodyMotion, Model, Particles, Stage};
+
+/// Settings of the coupling itself (the scene's `coupling` block).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CouplingConfig {
+    /// dt is at most this fraction of the shortest natural period the graph declares.
+    pub period_fraction: f64,
+    /// Steps between energy checks.
+    pub energy_every: u64,
+    /// Energy gain that stops the run (J; J/m in 2-D); None: the bodies' initial kinetic and
+    /// elastic energy plus Σ m|g|dp (lifting every body by one particle spacing), the smallest
+    /// energy the fluid can hand a body with no instability.
+    pub energy_tolerance: Option<f64>,
+    /// Off where energy enters uncounted (an open-boundary inlet).
+    pub energy_watch: bool,
+}
+
+impl Default for CouplingConfig {
+    fn default() -> Self {
+        CouplingConfig {
+            period_fraction: 0.02,
+            energy_every: 10,
+            energy_tolerance: None,
+            energy_watch: true,
+        }
+    }
+}
+
+/// What a checkpoint keeps of the coupling: the graph's state, the last loads and the watch.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct CouplerState {
+    pub graph: Snapshot,
+    pub last: Vec<Wrench>,
+    pub watch: EnergyWatch,
+}
+
+pub struct Coupler {
+    graph: BodyGraph,
+    bodies: Vec<BodyId>,
+    /// The element that holds each body (its angle and reaction are reported).
+    holders: Vec<Option<ElementId>>,
+    /// Prescribed bodies: the work they do on the fluid is energy put in.
+    kinematic: Vec<bool>,
+    table: Table,
+    ghosts: Vec<[f32; 3]>,
+    mass: f64,
+    start: Option<Snapshot>,
+    loads: Vec<Wrench>,
+    coms: Vec<DVec3>,
+    /// The corrector loads of the last accepted step.
+    last: Vec<Wrench>,
+    work_pending: f64,
+    dt_limit: f64,
+    watch: EnergyWatch,
+}
+
+impl Coupler {
+    /// Couples `graph` to the particles listed in `attachments` (one per body, in the order
+    /// results are reported). `ghosts` are the model's mirror vectors by particle id.
+    pub fn new(
+        graph: BodyGraph,
+        attachments: Vec<Attachment>,
+        model: &Model,
+        config: CouplingConfig,
+    ) -> Result<Self, CouplingError> {
+        for a in &attachments {
+            let name = graph.body_name(a.body).to_string();
+            if a.particles.is_empty() {
+                return Err(CouplingError::Body {
+                    body: name,
+                    what: "has no particles at this dp".into(),
+                });
+            }
+            if let Some(p) = a
+                .particles
+                .iter()
+                .find(|p| p.id as usize >= model.ghost.len())
+            {
+                return Err(CouplingError::Body {
+                    body: name,
+                    what: format!("particle id {} is not a boundary particle", p.id),
+                });
+            }
+        }
+        let bodies: Vec<BodyId> = attachments.iter().map(|a| a.body).collect();
+        let holders = bodies
+            .iter()
+            .map(|&b| graph.support(b).map(|s| s.1))
+            .collect();
+        let kinematic = bodies
+            .iter()
+            .map(|&b| matches!(graph.support(b), Some((Support::Kinematic, _))))
+            .collect();
+        let f_max = graph.natural_frequencies().first().map_or(0.0, |&(_, f)| f);
+        let dt_limit = if f_max > 0.0 {
+            config.period_fraction / f_max
+        } else {
+            f64::INFINITY
+        };
+        let tolerance = config.energy_tolerance.unwrap_or_else(|| {
+            let e = graph.energy();
+            let g = model.g_abs();
+            let lift: f64 = bodies
+                .iter()
+                .filter(|&&b| {
+                    !matches!(
+                        graph.support(b),
+                        Some((Support::Fixed | Support::Kinematic, _))
+                    )
+                })
+                .map(|&b| graph.mass(b).mass * g * model.dp)
+                .sum();
+            e.kinetic + e.elastic + lift.max(f64::MIN_POSITIVE)
+        });
+        let n = bodies.len();
+        let mut c = Coupler {
+            table: Table::new(&attachments),
+            graph,
+            bodies,
+            holders,
+            kinematic,
+            ghosts: model.ghost.clone(),
+            mass: model.mass,
+            start: None,
+            loads: vec![Wrench::ZERO; n],
+            coms: vec![DVec3::ZERO; n],
+            last: vec![Wrench::ZERO; n],
+            work_pending: 0.0,
+            dt_limit,
+            watch: EnergyWatch::new(config.energy_every, tolerance, config.energy_watch),
+        };
+        c.turn_ghosts();
+        Ok(c)
+    }
+
+    pub fn graph(&self) -> &BodyGraph {
+        &self.graph
+    }
+
+    pub fn watch(&self) -> &EnergyWatch {
+        &self.watch
+    }
+
+    /// The body names, in report order.
+    pub fn names(&self) -> Vec<String> {
+        self.bodies
+            .iter()
+            .map(|&b| self.graph.body_name(b).to_string())
+            .collect()
+    }
+
+    /// Puts every body particle where its body is now (at the start of a run: a hinge may start
+    /// deflected; after a restore from a checkpoint).
+    pub fn place(&mut self, p: &mut Particles) {
+        let all: Vec<u32> = (0..p.len() as u32).collect();
+        self.move_particles(p, &all);
+        self.turn_ghosts();
+    }
+
+    /// One record per body: its state now and the last step's loads.
+    pub fn records(&self, time: f64) -> Vec<BodyRecord> {
+        self.bodies
+            .iter()
+            .enumerate()
+            .map(|(k, &b)| {
+                let s = self.graph.body_state(b);
+                let j = self.holders[k].and_then(|e| self.graph.joint_state(e));
+                BodyRecord {
+                    time,
+                    com: s.com,
+                    rotation: s.rotation,
+                    angle: j.map_or(0.0, |j| j.angle),
+                    linvel: s.linvel,
+                    angvel: s.angvel,
+                    fluid: self.last[k],
+                    reaction_force: j.map_or(DVec3::ZERO, |j| j.reaction_force),
+                    reaction_torque: j.map_or(DVec3::ZERO, |j| j.reaction_torque),
+                }
+            })
+            .collect()
+    }
+
+    pub fn save(&self) -> CouplerState {
+        CouplerState {
+            graph: self.graph.snapshot(),
+            last: self.last.clone(),
+            watch: self.watch.clone(),
+        }
+    }
+
+    pub fn load(&mut self, s: &CouplerState) -> Result<(), CouplingError> {
+        if s.last.len() != self.last.len() {
+            return Err(CouplingError::State(format!(
+                "{} bodies saved, {} in the scene",
+                s.last.len(),
+                self.last.len()
+            )));
+        }
+        self.graph.restore(&s.graph)?;
+        self.last.clone_from(&s.last);
+        self.watch = s.watch.clone();
+        self.turn_ghosts();
+        Ok(())
+    }
+
+    fn failure(&self, what: String, cause: &str) -> BodyFailure {
+        let names = self.names().join(", ");
+        let com = self
+            .bodies
+            .first()
+            .map_or(DVec3::ZERO, |&b| self.graph.body_state(b).com);
+        BodyFailure {
+            body: names,
+            what,
+            cause: cause.to_string(),
+            position: [com.x, com.y, com.z],
+            value: f64::NAN,
+            limit: f64::NAN,
+        }
+    }
+
+    /// Moves the body particles among `idx` to their bodies' current poses.
+    fn move_particles(&self, p: &mut Particles, idx: &[u32]) {
+        let states: Vec<_> = self
+            .bodies
+            .iter()
+            .map(|&b| self.graph.body_state(b))
+            .collect();
+        for &i in idx {
+            let i = i as usize;
+            let Some(slot) = self.table.get(p.id[i]) else {
+                continue;
+            };
+            let s = &states[slot.body as usize];
+            let r = slot.reference;
+            let x = s.to_world(DVec3::new(r[0], r[1], r[2]));
+            let v = s.velocity_at(x);
+            p.pos[i] = [x.x, x.y, x.z];
+            p.vel[i] = [v.x as f32, v.y as f32, v.z as f32];
+        }
+    }
+
+    /// Mirror vectors of every body particle at its body's current rotation.
+    fn turn_ghosts(&mut self) {
+        let rot: Vec<DQuat> = self
+            .bodies
+            .iter()
+            .map(|&b| self.graph.body_state(b).rotation)
+            .collect();
+        let lo = self.table.lo as usize;
+        for (k, slot) in self.table.slots.iter().enumerate() {
+            let Some(slot) = slot else { continue };
+            let g = slot.ghost;
+            if g == [0.0; 3] {
+                continue;
+            }
+            let w = rot[slot.body as usize] * DVec3::new(g[0], g[1], g[2]);
+            self.ghosts[lo + k] = [w.x as f32, w.y as f32, w.z as f32];
+        }
+    }
+
+    fn step_graph(&mut self, dt: f64) -> Result<(), BodyFailure> {
+        for (k, &b) in self.bodies.iter().enumerate() {
+            self.graph.set_wrench(b, self.loads[k]);
+        }
+        self.graph.step(dt).map_err(|e| {
+            self.failure(
+                format!("the body solver failed: {e}"),
+                "a non-finite or huge fluid load: usually the fluid went unstable next to the body, \
+                 or the body is far too light for the water around it",
+            )
+        })
+    }
+}
+
+impl BodyMotion for Coupler {
+    fn dt_limit(&self) -> f64 {
+        self.dt_limit
+    }
+
+    fn ghosts(&self) -> &[[f32; 3]] {
+        &self.ghosts
+    }
+
+    fn advance(
+        &mut self,
+        stage: Stage,
+        _model: &Model,
+        _t0: f64,
+        dt: f64,
+        p: &mut Particles,
+        body_idx: &[u32],
+        deriv: &[Deriv],
+    ) -> Result<(), BodyFailure> {
+        for (k, &b) in self.bodies.iter().enumerate() {
+            self.coms[k] = self.graph.body_state(b).com;
+        }
+        crate::loads::sum(
+            &self.table,
+            self.mass,
+            p,
+            body_idx,
+            deriv,
+            &self.coms,
+            &mut self.loads,
+        );
+        if let Some(k) = self.loads.iter().position(|w| !w.is_finite()) {
+            let name = self.graph.body_name(self.bodies[k]).to_string();
+            return Err(self.failure(
+                format!("non-finite fluid load on `{name}`"),
+                "the fluid next to the body went non-finite",
+            ));
+        }
+        match stage {
+            Stage::Predictor => {
+                self.start = Some(self.graph.snapshot());
+                self.step_graph(0.5 * dt)?;
+            }
+            Stage::Corrector => {
+                if let Some(s) = &self.start {
+                    self.graph
+                        .restore(s)
+                        .map_err(|e| self.failure(e.to_string(), "internal"))?;
+                }
+                self.step_graph(dt)?;
+                self.last.clone_from(&self.loads);
+                self.work_pending = 0.0;
+                for (k, &b) in self.bodies.iter().enumerate() {
+                    if self.kinematic[k] {
+                        let s = self.graph.body_state(b);
+                        let w = self.loads[k];
+                        // The fluid pushes the body with F; the body does −F·V on the fluid.
+                        self.work_pending -= (w.force.dot(s.linvel) + w.torque.dot(s.angvel)) * dt;
+                    }
+                }
+            }
+        }
+        self.move_particles(p, body_idx);
+        self.turn_ghosts();
+        Ok(())
+    }
+
+    fn finish(&mut self, model: &Model, time: f64, p: &Particles) -> Result<(), BodyFailure> {
+        self.watch.work_in += self.work_pending;
+        self.work_pending = 0.0;
+        if !self.watch.due() {
+            return Ok(());
+        }
+        let e = fluid_energy(model, p) + self.graph.energy().total();
+        match self.watch.observe(e) {
+            None => Ok(()),
+            Some(gain) => {
+                let mut f = self.failure(
+                    format!(
+                        "the energy of fluid and bodies grew by {gain:.4e} J (limit {:.4e} J) by \
+                         t = {time:.5} s with no work put in",
+                        self.watch.tolerance
+                    ),
+                    "the explicit fluid–body coupling is unstable: a body too light for the water \
+                     it moves (its added mass well above its own mass) or a spring too stiff for \
+                     the time step; make the body heavier or stiffer in inertia, lower cfl or \
+                     coupling.period_fraction, or check the body's mass and inertia",
+                );
+                f.value = gain;
+                f.limit = self.watch.tolerance;
+                Err(f)
+            }
+        }
+    }
+
+    fn rollback(&mut self) {
+        if let Some(s) = self.start.take() {
+            // The snapshot is from this graph: restoring cannot fail.
+            let _ = self.graph.restore(&s);
+        }
+        self.work_pending = 0.0;
+        self.turn_ghosts();
+    }
+}

@@ -1,0 +1,36 @@
+//! The fluid load on each body from the accelerations of its particles.
+
+use crate::attach::Table;
+use mbd::math::DVec3;
+use mbd::Wrench;
+use sph_core::interact::Deriv;
+use sph_core::Particles;
+
+/// F = Σ m a_i and T = Σ (x_i − c) × m a_i per body, c the body's centre of mass now.
+///
+/// Summed in particle order, one thread: the same state gives the same bits for any thread
+/// count (a restart is exact), and a body's few thousand particles cost microseconds.
+pub(crate) fn sum(
+    table: &Table,
+    mass: f64,
+    p: &Particles,
+    body_idx: &[u32],
+    deriv: &[Deriv],
+    coms: &[DVec3],
+    out: &mut [Wrench],
+) {
+    out.fill(Wrench::ZERO);
+    for &i in body_idx {
+        let i = i as usize;
+        let Some(slot) = table.get(p.id[i]) else {
+            continue;
+        };
+        let a = deriv[i].ace;
+        let f = DVec3::new(a[0] as f64, a[1] as f64, a[2] as f64) * mass;
+        let x = p.pos[i];
+        let r = DVec3::new(x[0], x[1], x[2]) - coms[slot.body as usize];
+        let w = &mut out[slot.body as usize];
+        w.force += f;
+        w.torque += r.cross(f);
+    }
+}

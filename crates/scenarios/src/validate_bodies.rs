@@ -1,0 +1,203 @@
+//! Range checks of the `bodies` and `coupling` blocks.
+
+use crate::scene::{BodyMass, Joint, Scene, Wall};
+use crate::validate::{finite3, range, wall, SceneError};
+
+fn unit_axis(field: &str, v: [f64; 3]) -> Result<(), SceneError> {
+    finite3(field, v)?;
+    let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+    range(
+        field,
+        n,
+        n > 1e-9,
+        "a non-zero direction vector (it is normalised)",
+    )
+}
+
+pub(crate) fn bodies(s: &Scene) -> Result<(), SceneError> {
+    let mut names = std::collections::HashSet::new();
+    for (i, b) in s.bodies.iter().enumerate() {
+        let at = format!("bodies[{i}]");
+        let ok_name = !b.name.is_empty()
+            && b.name
+                .chars()
+                .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-');
+        if !ok_name || !names.insert(b.name.clone()) {
+            return Err(SceneError::Range {
+                field: format!("{at}.name"),
+                value: format!("{:?}", b.name),
+                allowed: "letters, digits, '_' and '-', not used by another body (it names a file)"
+                    .into(),
+            });
+        }
+        if matches!(b.shape, Wall::Tank { .. }) {
+            return Err(SceneError::Range {
+                field: format!("{at}.shape"),
+                value: "tank".into(),
+                allowed: "a box or a cylinder".into(),
+            });
+        }
+        wall(&format!("{at}.shape"), &b.shape, s)?;
+        match &b.mass {
+            BodyMass::Density(d) => range(
+                format!("{at}.mass.density"),
+                *d,
+                (1.0..=1e5).contains(d),
+                "1 to 100000 kg/m³",
+            )?,
+            BodyMass::Explicit { mass, com, inertia } => {
+                range(
+                    format!("{at}.mass.explicit.mass"),
+                    *mass,
+                    *mass > 0.0 && mass.is_finite(),
+                    "> 0 kg",
+                )?;
+                finite3(&format!("{at}.mass.explicit.com"), *com)?;
+                for (k, v) in inertia.iter().enumerate() {
+                    range(
+                        format!("{at}.mass.explicit.inertia[{k}]"),
+                        *v,
+                        *v > 0.0 && v.is_finite(),
+                        "> 0 kg·m² (principal moments about the centre of mass)",
+                    )?;
+                }
+            }
+        }
+        joint(&at, &b.joint)?;
+        for (j, m) in b.moorings.iter().enumerate() {
+            let f = format!("{at}.moorings[{j}]");
+            finite3(&format!("{f}.fairlead"), m.fairlead)?;
+            finite3(&format!("{f}.anchor"), m.anchor)?;
+            range(
+                format!("{f}.stiffness"),
+                m.stiffness,
+                m.stiffness > 0.0 && m.stiffness.is_finite(),
+                "> 0 N/m",
+            )?;
+            range(
+                format!("{f}.damping"),
+                m.damping,
+                m.damping >= 0.0,
+                "≥ 0 N·s/m",
+            )?;
+            range(
+                format!("{f}.rest_length"),
+                m.rest_length,
+                m.rest_length >= 0.0,
+                "≥ 0 m",
+            )?;
+            if !matches!(b.joint, Joint::Free { .. }) {
+                return Err(SceneError::Range {
+                    field: format!("{at}.moorings"),
+                    value: format!("{} lines", b.moorings.len()),
+                    allowed: "moorings only on a body whose joint is \"free\"".into(),
+                });
+            }
+        }
+    }
+    let c = &s.coupling;
+    range(
+        "coupling.period_fraction",
+        c.period_fraction,
+        c.period_fraction > 0.0 && c.period_fraction <= 0.5,
+        "0 < period_fraction ≤ 0.5 (dt at most half the shortest natural period)",
+    )?;
+    range(
+        "coupling.substeps",
+        c.substeps as f64,
+        (1..=64).contains(&c.substeps),
+        "1 ≤ substeps ≤ 64",
+    )?;
+    range(
+        "coupling.energy_every",
+        c.energy_every as f64,
+        c.energy_every >= 1,
+        "≥ 1 step",
+    )?;
+    if let Some(t) = c.energy_tolerance {
+        range("coupling.energy_tolerance", t, t > 0.0, "> 0 J")?;
+    }
+    Ok(())
+}
+
+fn joint(at: &str, j: &Joint) -> Result<(), SceneError> {
+    match j {
+        Joint::Fixed => Ok(()),
+        Joint::Free { velocity } => finite3(&format!("{at}.joint.free.velocity"), *velocity),
+        Joint::Hinge {
+            point,
+            axis,
+            stiffness,
+            frequency,
+            damping,
+            initial_angle,
+        } => {
+            let f = format!("{at}.joint.hinge");
+            finite3(&format!("{f}.point"), *point)?;
+            unit_axis(&format!("{f}.axis"), *axis)?;
+            match (stiffness, frequency) {
+                (Some(_), Some(_)) => {
+                    return Err(SceneError::Range {
+                        field: format!("{f}.frequency"),
+                        value: "given with stiffness".into(),
+                        allowed: "either stiffness (N·m/rad) or frequency (Hz), not both".into(),
+                    })
+                }
+                (Some(k), None) => range(
+                    format!("{f}.stiffness"),
+                    *k,
+                    *k >= 0.0 && k.is_finite(),
+                    "≥ 0 N·m/rad",
+                )?,
+                (None, Some(hz)) => range(
+                    format!("{f}.frequency"),
+                    *hz,
+                    *hz > 0.0 && *hz <= 1000.0,
+                    "0 < frequency ≤ 1000 Hz",
+                )?,
+                (None, None) => {}
+            }
+            range(
+                format!("{f}.damping"),
+                *damping,
+                *damping >= 0.0,
+                "≥ 0 N·m·s/rad",
+            )?;
+            range(
+                format!("{f}.initial_angle"),
+                *initial_angle,
+                initial_angle.abs() < 1.5,
+                "|initial_angle| < 1.5 rad",
+            )
+        }
+        Joint::Prescribed {
+            direction,
+            amplitude,
+            period,
+            phase,
+            ramp,
+        } => {
+            let f = format!("{at}.joint.prescribed");
+            unit_axis(&format!("{f}.direction"), *direction)?;
+            range(
+                format!("{f}.amplitude"),
+                *amplitude,
+                amplitude.is_finite() && *amplitude >= 0.0,
+                "≥ 0 m",
+            )?;
+            range(
+                format!("{f}.period"),
+                *period,
+                *period > 0.0 && period.is_finite(),
+                "> 0 s",
+            )?;
+            range(
+                format!("{f}.phase"),
+                *phase,
+                phase.is_finite(),
+                "a finite angle (rad)",
+            )?;
+            range(format!("{f}.ramp"), *ramp, *ramp >= 0.0, "≥ 0 s")
+        }
+    }
+}
