@@ -2,6 +2,8 @@
 //! validation examples (`tests/examples/`): running a scene into a scratch directory, and the
 //! dam-break surge-front comparison with the digitised experiments.
 
+pub mod bodies;
+
 use scenarios::build::build;
 use scenarios::runner::{run, RunOptions, RunResult, Series};
 use scenarios::scene::Scene;

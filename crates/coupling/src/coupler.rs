@@ -107,21 +107,27 @@ impl Coupler {
         } else {
             f64::INFINITY
         };
+        // Fixed and prescribed bodies have no dynamics to go unstable: only a scene with a free
+        // or jointed body is watched.
+        let dynamic: Vec<BodyId> = bodies
+            .iter()
+            .copied()
+            .filter(|&b| {
+                !matches!(
+                    graph.support(b),
+                    Some((Support::Fixed | Support::Kinematic, _))
+                )
+            })
+            .collect();
         let tolerance = config.energy_tolerance.unwrap_or_else(|| {
             let e = graph.energy();
-            let g = model.g_abs();
-            let lift: f64 = bodies
+            let lift: f64 = dynamic
                 .iter()
-                .filter(|&&b| {
-                    !matches!(
-                        graph.support(b),
-                        Some((Support::Fixed | Support::Kinematic, _))
-                    )
-                })
-                .map(|&b| graph.mass(b).mass * g * model.dp)
+                .map(|&b| graph.mass(b).mass * model.g_abs() * model.dp)
                 .sum();
-            e.kinetic + e.elastic + lift.max(f64::MIN_POSITIVE)
+            e.kinetic + e.elastic + lift
         });
+        let watched = config.energy_watch && !dynamic.is_empty();
         let n = bodies.len();
         let mut c = Coupler {
             table: Table::new(&attachments),
@@ -137,7 +143,7 @@ impl Coupler {
             last: vec![Wrench::ZERO; n],
             work_pending: 0.0,
             dt_limit,
-            watch: EnergyWatch::new(config.energy_every, tolerance, config.energy_watch),
+            watch: EnergyWatch::new(config.energy_every, tolerance, watched),
         };
         c.turn_ghosts();
         Ok(c)

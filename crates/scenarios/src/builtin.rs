@@ -24,6 +24,30 @@ pub const SCENES: &[(&str, &str)] = &[
         include_str!("../../../scenes/bench-2d-mdbc.json"),
     ),
     ("bench-3d", include_str!("../../../scenes/bench-3d.json")),
+    (
+        "archimedes-2d",
+        include_str!("../../../scenes/archimedes-2d.json"),
+    ),
+    (
+        "archimedes-3d",
+        include_str!("../../../scenes/archimedes-3d.json"),
+    ),
+    (
+        "floating-box-2d",
+        include_str!("../../../scenes/floating-box-2d.json"),
+    ),
+    (
+        "floating-box-3d",
+        include_str!("../../../scenes/floating-box-3d.json"),
+    ),
+    (
+        "hinged-cylinder-still-3d",
+        include_str!("../../../scenes/hinged-cylinder-still-3d.json"),
+    ),
+    (
+        "piston-wavemaker-2d",
+        include_str!("../../../scenes/piston-wavemaker-2d.json"),
+    ),
 ];
 
 /// The scene `spindrift run` runs with no argument.
