@@ -27,6 +27,9 @@ pub fn report(b: &Built, threads: usize) -> String {
     s += &format!("c0: {:.3} m/s\n", m.c0());
     s += &format!("particles_fluid: {}\n", b.n_fluid);
     s += &format!("particles_wall: {}\n", b.n_wall);
+    for (body, parts) in b.scene.bodies.iter().zip(&b.bodies) {
+        s += &format!("particles_body_{}: {}\n", body.name, parts.len());
+    }
     s += &format!("particles_total: {n}\n");
     s += &format!("first_dt: {dt:.4e} s\n");
     s += &format!("end_time: {} s\n", b.scene.end_time);
