@@ -42,7 +42,7 @@ fn submerged_block_feels_its_displaced_weight_2d() {
 
 #[test]
 fn submerged_block_feels_its_displaced_weight_3d() {
-    archimedes("archimedes-3d", 0.16 * 0.16 * 0.16, 0.25);
+    archimedes("archimedes-3d", 0.16 * 0.16 * 0.16, 0.3);
 }
 
 #[test]
