@@ -36,6 +36,17 @@ fn hinged_cylinder_swings_at_its_in_water_frequency() {
         "in water {f:.3} Hz; paper's measurement 6.466 Hz; added-mass estimate {f_est:.3} Hz \
          (I_dry {i_dry:.3}, I_a {i_a:.3} kg m²); in air {f_dry:.3} Hz"
     );
+    // The spectrum the study reports (Hann window, rustfft) finds the same frequency.
+    let sp = scenarios::study::spectrum::amplitude_spectrum(&a, 1e-3).expect("a record");
+    let (fs, _) = sp.peak(2.0, 20.0).expect("a peak");
+    println!(
+        "spectrum peak {fs:.3} Hz (record resolution {:.2} Hz)",
+        sp.resolution
+    );
+    assert!(
+        (fs - f).abs() < 0.5 * sp.resolution,
+        "spectrum {fs} against crossings {f}"
+    );
     assert!((f - 6.466).abs() < 0.15 * 6.466, "in-water frequency {f}");
     assert!(
         f < 0.75 * f_dry,

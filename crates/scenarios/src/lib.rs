@@ -21,6 +21,7 @@ pub mod plot;
 pub mod progress;
 pub mod runner;
 pub mod scene;
+pub mod study;
 pub mod summary;
 pub mod validate;
 pub mod validate_bodies;

@@ -71,8 +71,33 @@ enum Cmd {
         #[arg(long, default_value = "data/reference")]
         reference: PathBuf,
     },
+    /// Several runs of a scene and what they say together.
+    Study {
+        #[command(subcommand)]
+        what: StudyCmd,
+    },
     /// List the built-in scenes.
     Scenes,
+}
+
+#[derive(Subcommand)]
+enum StudyCmd {
+    /// One scene at several particle spacings: runtime, particles, peak body force and gauge
+    /// maxima, each against the finest run, with a plot of accuracy against runtime.
+    Resolution {
+        scene: String,
+        /// Particle spacings (m), comma separated, e.g. 0.04,0.03,0.02.
+        #[arg(long, value_delimiter = ',', required = true)]
+        dp: Vec<f64>,
+        /// Stop every run at this simulated time (s).
+        #[arg(long)]
+        until: Option<f64>,
+        /// Study directory (default: runs/<scene name>-resolution).
+        #[arg(long)]
+        out: Option<PathBuf>,
+        #[arg(long)]
+        threads: Option<usize>,
+    },
 }
 
 fn threads(n: Option<usize>) {
@@ -164,6 +189,35 @@ fn main() -> ExitCode {
                         );
                     }
                     println!("wrote {}", run_dir.join("compare").display());
+                    ExitCode::SUCCESS
+                }
+                Err(e) => fail(1, &e),
+            }
+        }
+        Cmd::Study {
+            what:
+                StudyCmd::Resolution {
+                    scene,
+                    dp,
+                    until,
+                    out,
+                    threads: t,
+                },
+        } => {
+            threads(t);
+            let scene = match builtin::resolve(&scene) {
+                Ok(s) => s,
+                Err(e) => return fail(2, &e.to_string()),
+            };
+            if let Some(bad) = dp.iter().find(|d| !(**d > 0.0 && d.is_finite())) {
+                return fail(2, &format!("--dp: {bad} is not a positive spacing (m)"));
+            }
+            let out = out.unwrap_or_else(|| {
+                PathBuf::from("runs").join(format!("{}-resolution", scene.name))
+            });
+            match scenarios::study::resolution::study(&scene, &dp, until, &out) {
+                Ok(_) => {
+                    println!("wrote {}", out.join("resolution.md").display());
                     ExitCode::SUCCESS
                 }
                 Err(e) => fail(1, &e),

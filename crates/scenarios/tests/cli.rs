@@ -169,3 +169,44 @@ fn unstable_run_stops_with_when_where_and_why() {
         "last good state kept"
     );
 }
+
+#[test]
+fn resolution_study_writes_its_table_and_plot() {
+    let out = tmp("study-resolution");
+    let o = exe()
+        .args([
+            "study",
+            "resolution",
+            "archimedes-2d",
+            "--dp",
+            "0.04,0.02",
+            "--until",
+            "0.15",
+        ])
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let csv = std::fs::read_to_string(out.join("resolution.csv")).unwrap();
+    let rows: Vec<&str> = csv.lines().collect();
+    assert_eq!(rows.len(), 3, "{csv}");
+    assert!(
+        rows[0].contains("block.fz_mean_late_change_pct"),
+        "{}",
+        rows[0]
+    );
+    // The finest run is the reference: its changes are zero.
+    assert!(
+        rows[2].starts_with("0.02,") && rows[2].ends_with(",0.000"),
+        "{}",
+        rows[2]
+    );
+    assert!(out.join("resolution.png").exists() && out.join("resolution.md").exists());
+    let bad = exe()
+        .args(["study", "resolution", "archimedes-2d", "--dp", "0.02,-1"])
+        .output()
+        .unwrap();
+    assert_eq!(bad.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("--dp: -1"));
+}
