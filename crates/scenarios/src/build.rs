@@ -153,6 +153,7 @@ pub fn build(scene: &Scene, dp: Option<f64>) -> Result<Built, crate::validate::S
         particles: p,
         removed_out_of_domain: 0,
         first_removal_time: None,
+        open: Default::default(),
     };
     Ok(Built {
         n_fluid: g.fluid.len(),

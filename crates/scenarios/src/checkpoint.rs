@@ -2,7 +2,7 @@
 //! (a JSON header, then the raw little-endian particle arrays), so a restart is bit-exact.
 
 use serde::{Deserialize, Serialize};
-use sph_core::{Kind, Particles, State};
+use sph_core::{Kind, OpenState, Particles, State};
 use std::path::{Path, PathBuf};
 
 const MAGIC: &[u8; 8] = b"SPDRCKP1";
@@ -24,6 +24,9 @@ struct Header {
     first_removal_time: Option<f64>,
     n: usize,
     counters: Counters,
+    /// Open-boundary phases and balance; absent in checkpoints written before them.
+    #[serde(default)]
+    open: OpenState,
 }
 
 pub fn encode(state: &State, counters: Counters) -> Vec<u8> {
@@ -36,6 +39,7 @@ pub fn encode(state: &State, counters: Counters) -> Vec<u8> {
         first_removal_time: state.first_removal_time,
         n: p.len(),
         counters,
+        open: state.open.clone(),
     })
     .expect("header serialises");
     let mut out = Vec::with_capacity(16 + header.len() + p.len() * 45);
@@ -99,6 +103,7 @@ pub fn decode(bytes: &[u8]) -> Result<(State, Counters), String> {
         .map(|&k| match k {
             0 => Ok(Kind::Fluid),
             1 => Ok(Kind::Wall),
+            3 => Ok(Kind::Buffer),
             _ => Err(bad("particle kind")),
         })
         .collect::<Result<Vec<_>, _>>()?;
@@ -119,6 +124,7 @@ pub fn decode(bytes: &[u8]) -> Result<(State, Counters), String> {
         },
         removed_out_of_domain: h.removed_out_of_domain,
         first_removal_time: h.first_removal_time,
+        open: h.open,
     };
     Ok((state, h.counters))
 }
@@ -168,6 +174,7 @@ mod tests {
             particles: p,
             removed_out_of_domain: 3,
             first_removal_time: Some(0.5),
+            open: Default::default(),
         };
         let c = Counters {
             next_gauge: 5,

@@ -141,7 +141,8 @@ pub fn pack(model: &Model, p: &Particles, press: &[f32], out: &mut Vec<Packed>) 
                 p_r: press[i] / r,
                 inv_rho: 1.0 / r,
                 vol: mass / r,
-                fluid: (p.kind[i] == Kind::Fluid) as u32,
+                // Open-boundary buffers are fluid to their neighbours (diffusion, viscosity).
+                fluid: matches!(p.kind[i], Kind::Fluid | Kind::Buffer) as u32,
             };
         });
 }

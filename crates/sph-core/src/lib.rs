@@ -24,7 +24,9 @@ pub mod interact;
 pub mod kernel;
 pub mod mdbc;
 pub mod model;
+pub mod open;
 pub mod particles;
+pub mod profile;
 pub mod state;
 pub mod step;
 
@@ -35,6 +37,7 @@ pub use grid::Grid;
 pub use guard::{Instability, InstabilityKind};
 pub use kernel::Wendland;
 pub use model::{Aabb, Diffusion, Dim, Model, WallTreatment};
+pub use open::{Inflow, MassBalance, OpenBoundaries, OpenState, Zone};
 pub use particles::{Kind, Particles};
 pub use state::State;
 pub use step::{step, Scratch, StepReport};

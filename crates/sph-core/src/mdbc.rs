@@ -144,7 +144,7 @@ pub fn refresh_walls(
 
 /// Solves the leading n×n system by Gaussian elimination with partial pivoting on a copy;
 /// None when its determinant is below DET_LIMIT.
-fn solve(a: &[[f64; 4]; 4], b: &[f64; 4], n: usize) -> Option<[f64; 4]> {
+pub(crate) fn solve(a: &[[f64; 4]; 4], b: &[f64; 4], n: usize) -> Option<[f64; 4]> {
     let mut m = *a;
     let mut v = *b;
     let mut det = 1.0;

@@ -9,6 +9,9 @@ pub enum Kind {
     Fluid = 0,
     /// A fixed wall particle (DBC or mDBC).
     Wall = 1,
+    /// An open-boundary buffer particle: a neighbour of the fluid whose velocity and density
+    /// are imposed each step, never integrated (`open`). 3 leaves 2 for moving bodies.
+    Buffer = 3,
 }
 
 /// Positions are f64 so that long runs in large domains keep sub-micrometre resolution

@@ -14,4 +14,8 @@ pub struct State {
     pub removed_out_of_domain: u64,
     /// Simulated time at which the first particle left the domain.
     pub first_removal_time: Option<f64>,
+    /// Open-boundary bookkeeping (row phases, ids, mass balance); empty without open
+    /// boundaries.
+    #[serde(default)]
+    pub open: crate::open::OpenState,
 }

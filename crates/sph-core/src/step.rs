@@ -173,7 +173,7 @@ pub fn step(model: &Model, state: &mut State, s: &mut Scratch) -> Result<StepRep
                 *r += half * d.drho;
             }
             Kind::Wall if dbc => *r = (*r + half * d.drho).max(rho0),
-            Kind::Wall => {}
+            Kind::Wall | Kind::Buffer => {}
         });
 
     // Corrector, from the state at n with the derivatives at n + 1/2.
@@ -208,7 +208,7 @@ pub fn step(model: &Model, state: &mut State, s: &mut Scratch) -> Result<StepRep
                     *r = rho_new;
                 }
                 Kind::Wall if dbc => *r = rho_new.max(rho0),
-                Kind::Wall => {}
+                Kind::Wall | Kind::Buffer => {}
             }
         });
     debug_assert_eq!(p.len(), n);

@@ -1,0 +1,165 @@
+use super::*;
+use crate::eos::Eos;
+use crate::kernel::Wendland;
+use crate::model::*;
+use std::sync::Arc;
+
+struct Uniform {
+    u: f64,
+    level: f64,
+}
+
+impl Inflow for Uniform {
+    fn elevation(&self, _t: f64, _x: f64, _y: f64) -> f64 {
+        self.level
+    }
+    fn velocity(&self, _t: f64, _x: f64, _y: f64, _z: f64) -> [f64; 3] {
+        [self.u, 0.0, 0.0]
+    }
+}
+
+fn model() -> Model {
+    let (dp, h) = (0.02, 0.03);
+    Model {
+        dim: Dim::Two,
+        dp,
+        h,
+        kernel: Wendland::new(h, 2),
+        eos: Eos::Tait {
+            rho0: 1000.0,
+            c0: 20.0,
+            gamma: 7.0,
+        },
+        mass: 1000.0 * dp * dp,
+        gravity: [0.0, 0.0, -9.81],
+        alpha: 0.0,
+        nu: 0.0,
+        diffusion: Diffusion::None,
+        walls: WallTreatment::Dbc,
+        cfl: 0.2,
+        domain: Aabb {
+            min: [-0.5, 0.0, 0.0],
+            max: [1.0, 0.0, 0.5],
+        },
+        periodic: [false, false],
+        guard: GuardLimits {
+            rho_min: 0.0,
+            rho_max: 1e9,
+            dt_min: 0.0,
+        },
+        damping: vec![],
+        ghost: vec![],
+    }
+}
+
+fn inlet(u: f64, level: f64) -> Zone {
+    let mut z = Zone::x_plane(0.0, 1.0, [0.0, 0.2], Arc::new(Uniform { u, level }));
+    z.layers = 4;
+    z
+}
+
+/// Reference: mass conservation of a uniform stream. With u = 0.1 m/s for 1 s each of the 10
+/// rows pushes u t / dp = 5 particles through the plane, on the dp lattice, and the balance
+/// closes exactly; the buffer stays 4 layers deep.
+#[test]
+fn uniform_inflow_creates_one_particle_per_dp_per_row() {
+    let m = model();
+    let ob = OpenBoundaries::new(&m, vec![inlet(0.1, 1.0)]).unwrap();
+    let mut st = State::default();
+    ob.init(&m, &mut st);
+    assert_eq!(st.particles.count(Kind::Buffer), 40);
+    let dt = 1e-3;
+    for _ in 0..1000 {
+        // Stand-in for the step: fluid moves with the stream.
+        let p = &mut st.particles;
+        for i in 0..p.len() {
+            if p.kind[i] == Kind::Fluid {
+                p.pos[i][0] += 0.1 * dt;
+            }
+        }
+        st.time += dt;
+        update::regenerate(&ob, &m, &mut st, None, dt);
+    }
+    let b = st.open.balance;
+    assert!((b.created as i64 - 50).abs() <= 10, "{b:?}");
+    assert_eq!(
+        b.closure_error(st.particles.count(Kind::Fluid) as u64, 0),
+        0.0
+    );
+    assert_eq!(st.particles.count(Kind::Buffer), 40);
+    // Spacing along a row stays dp.
+    let mut xs: Vec<f64> = (0..st.particles.len())
+        .filter(|&i| {
+            st.particles.kind[i] == Kind::Fluid && (st.particles.pos[i][2] - 0.01).abs() < 1e-9
+        })
+        .map(|i| st.particles.pos[i][0])
+        .collect();
+    xs.sort_by(f64::total_cmp);
+    for w in xs.windows(2) {
+        assert!((w[1] - w[0] - 0.02).abs() < 1e-9, "{xs:?}");
+    }
+}
+
+/// Reference: the definition of the buffer (it exists only under the imposed surface): with
+/// the level at z = 0.1 only the 5 rows below it are active.
+#[test]
+fn buffer_exists_only_under_the_level() {
+    let m = model();
+    let ob = OpenBoundaries::new(&m, vec![inlet(0.0, 0.1)]).unwrap();
+    let mut st = State::default();
+    ob.init(&m, &mut st);
+    assert_eq!(st.particles.count(Kind::Buffer), 20);
+    let p = &st.particles;
+    for i in 0..p.len() {
+        assert!(p.pos[i][2] < 0.1 && p.pos[i][0] < 0.0);
+        // Hydrostatic at the start: ρ(ρ0 g (η − z)).
+        let want = m.eos.density(1000.0 * 9.81 * (0.1 - p.pos[i][2]));
+        assert!((p.rho[i] as f64 - want).abs() < 1e-3);
+    }
+}
+
+/// An outflowing stream: fluid that crosses the plane is removed and counted.
+#[test]
+fn outflow_removes_and_counts() {
+    let m = model();
+    let ob = OpenBoundaries::new(&m, vec![inlet(-0.1, 1.0)]).unwrap();
+    let mut st = State::default();
+    for i in 0..10 {
+        st.particles.push(
+            [0.01 + 0.02 * i as f64, 0.0, 0.01],
+            [0.0; 3],
+            1000.0,
+            Kind::Fluid,
+            i,
+        );
+    }
+    ob.init(&m, &mut st);
+    assert_eq!(st.open.balance.initial, 10);
+    for _ in 0..150 {
+        let p = &mut st.particles;
+        for i in 0..p.len() {
+            if p.kind[i] == Kind::Fluid {
+                p.pos[i][0] -= 0.1 * 1e-3;
+            }
+        }
+        st.time += 1e-3;
+        update::regenerate(&ob, &m, &mut st, None, 1e-3);
+    }
+    let left = st.particles.count(Kind::Fluid) as u64;
+    assert_eq!(left, 9);
+    let b = st.open.balance;
+    assert_eq!((b.created, b.removed), (0, 1));
+    assert_eq!(b.closure_error(left, 0), 0.0);
+}
+
+#[test]
+fn zones_outside_the_domain_are_refused() {
+    let m = model();
+    let mut z = inlet(0.0, 1.0);
+    z.layers = 40;
+    let e = OpenBoundaries::new(&m, vec![z]).unwrap_err();
+    assert!(e.contains("leaves the domain"), "{e}");
+    let mut z = inlet(0.0, 1.0);
+    z.sign = 0.5;
+    assert!(OpenBoundaries::new(&m, vec![z]).is_err());
+}

@@ -1,0 +1,211 @@
+//! The buffer update: advance each row's phase, turn the points pushed past the plane into
+//! fluid, remove the fluid that crossed into a zone, and put down the buffer particles of the
+//! new time with their imposed velocity and their density.
+
+use super::density::{extrapolated, hydrostatic};
+use super::{DensityRule, LevelRule, OpenBoundaries, VelocityRule, Zone};
+use crate::gauges::{sample_point, ElevationGauge};
+use crate::grid::Grid;
+use crate::model::Model;
+use crate::particles::{Kind, Particles};
+use crate::state::State;
+use rayon::prelude::*;
+
+/// A particle to put down: a buffer point or a newly born fluid particle.
+struct Point {
+    zone: usize,
+    x: [f64; 3],
+    /// Where the density is interpolated (the mirror of x across the plane; x itself for
+    /// fluid born on the fluid side).
+    mirror: [f64; 3],
+    v: [f32; 3],
+    level: f64,
+    /// Buffer id, or None for new fluid.
+    id: Option<u32>,
+}
+
+/// `grid` is the grid of the step just taken (None at the start of a run: no fluid sampling,
+/// hydrostatic density, no conversions).
+pub(super) fn regenerate(
+    ob: &OpenBoundaries,
+    model: &Model,
+    state: &mut State,
+    grid: Option<&Grid>,
+    dt: f64,
+) {
+    let t = state.time;
+    let p = &state.particles;
+    let open = &mut state.open;
+    let mut points: Vec<Point> = vec![];
+    for (zi, zone) in ob.zones.iter().enumerate() {
+        let rows = &ob.rows[zi];
+        let levels = column_levels(zone, model, grid, p, rows, t);
+        let base = open.buffer_base + ob.id_offset[zi];
+        let row_points: Vec<Vec<Point>> = open.phase[zi]
+            .par_iter_mut()
+            .zip(rows.par_iter().zip(levels.par_iter()))
+            .enumerate()
+            .with_min_len(16)
+            .map(|(ri, (s, (&row, &col_level)))| {
+                let mut out = vec![];
+                let sampled = match (zone.velocity, grid) {
+                    (VelocityRule::ZeroGradient, Some(g)) => {
+                        let inside = zone.point(row, 2.0 * model.h);
+                        Some(sample_point(model, g, p, inside).velocity)
+                    }
+                    (VelocityRule::ZeroGradient, None) => Some([0.0; 3]),
+                    (VelocityRule::Imposed, _) => None,
+                };
+                let velocity = |x: [f64; 3], at: f64| {
+                    sampled.unwrap_or_else(|| zone.inflow.velocity(at, x[0], x[1], x[2]))
+                };
+                let level = |x: [f64; 3]| match zone.level {
+                    LevelRule::Imposed => zone.inflow.elevation(t, x[0], x[1]),
+                    LevelRule::Free => col_level,
+                };
+                let mut born = [0.0f64; 4];
+                let mut n_born = 0;
+                if dt > 0.0 {
+                    // The row moves with the normal velocity at the plane, mid-step.
+                    let un = velocity(zone.point(row, 0.0), t - 0.5 * dt)[zone.axis] * zone.sign;
+                    *s += un * dt;
+                    while *s >= model.dp {
+                        *s -= model.dp;
+                        if n_born < born.len() {
+                            born[n_born] = *s;
+                            n_born += 1;
+                        }
+                    }
+                    while *s < 0.0 {
+                        *s += model.dp;
+                    }
+                }
+                let put = |out: &mut Vec<Point>, d: f64, id: Option<u32>| {
+                    let x = zone.point(row, d);
+                    let lv = level(x);
+                    // A buffer point exists only under the imposed surface.
+                    if x[2] >= lv {
+                        return;
+                    }
+                    let v = velocity(x, t);
+                    out.push(Point {
+                        zone: zi,
+                        x,
+                        mirror: zone.point(row, d.abs()),
+                        v: [v[0] as f32, v[1] as f32, v[2] as f32],
+                        level: lv,
+                        id,
+                    });
+                };
+                for k in 0..zone.layers {
+                    let d = *s - (k + 1) as f64 * model.dp;
+                    put(&mut out, d, Some(base + ri as u32 * zone.layers + k));
+                }
+                for &d in &born[..n_born] {
+                    put(&mut out, d, None);
+                }
+                out
+            })
+            .collect();
+        points.extend(row_points.into_iter().flatten());
+    }
+    let rho0 = model.rho0();
+    let rho: Vec<f32> = points
+        .par_iter()
+        .with_min_len(64)
+        .map(|q| {
+            let zone = &ob.zones[q.zone];
+            let hyd = hydrostatic(model, q.level, q.x[2]);
+            let r = match (zone.density, grid) {
+                (DensityRule::Extrapolated, Some(g)) => {
+                    extrapolated(model, g, p, q.mirror, q.x).map_or(hyd, |r| r.max(rho0))
+                }
+                _ => hyd,
+            };
+            r as f32
+        })
+        .collect();
+    let removed = remove_crossed(ob, model, &mut state.particles);
+    let p = &mut state.particles;
+    let open = &mut state.open;
+    open.balance.removed += removed as u64;
+    for (q, r) in points.iter().zip(rho) {
+        match q.id {
+            Some(id) => p.push(q.x, q.v, r, Kind::Buffer, id),
+            None => {
+                p.push(q.x, q.v, r, Kind::Fluid, open.next_id);
+                open.next_id += 1;
+                open.balance.created += 1;
+            }
+        }
+    }
+}
+
+/// The buffer level of each row: the imposed one is evaluated per point later (NaN here);
+/// a free level is the fluid's surface 2h inside the plane, one gauge per lateral column.
+fn column_levels(
+    zone: &Zone,
+    model: &Model,
+    grid: Option<&Grid>,
+    p: &Particles,
+    rows: &[[f64; 2]],
+    t: f64,
+) -> Vec<f64> {
+    if zone.level == LevelRule::Imposed {
+        return vec![f64::NAN; rows.len()];
+    }
+    let mut out = Vec::with_capacity(rows.len());
+    let mut last: Option<(f64, f64)> = None;
+    for row in rows {
+        let lv = match last {
+            Some((l, v)) if l == row[0] => v,
+            _ => {
+                let x = zone.point(*row, 2.0 * model.h);
+                let v = match grid {
+                    Some(g) => ElevationGauge {
+                        x: x[0],
+                        y: x[1],
+                        z_min: zone.z[0],
+                        z_max: zone.z[1],
+                        dz: 0.25 * model.dp,
+                    }
+                    .sample(model, g, p),
+                    None => zone.inflow.elevation(t, x[0], x[1]),
+                };
+                last = Some((row[0], v));
+                v
+            }
+        };
+        out.push(lv);
+    }
+    out
+}
+
+/// Drops every buffer particle and the fluid that lies across a plane; returns how many fluid
+/// particles went.
+pub(super) fn remove_crossed(ob: &OpenBoundaries, model: &Model, p: &mut Particles) -> usize {
+    let dim3 = model.dim.n() == 3;
+    let mut j = 0;
+    let mut removed = 0;
+    for i in 0..p.len() {
+        let keep = match p.kind[i] {
+            Kind::Buffer => false,
+            Kind::Fluid => {
+                let out = ob.zones.iter().any(|z| z.outside(&p.pos[i], dim3));
+                removed += out as usize;
+                !out
+            }
+            _ => true,
+        };
+        if keep {
+            p.pos[j] = p.pos[i];
+            p.vel[j] = p.vel[i];
+            p.rho[j] = p.rho[i];
+            p.kind[j] = p.kind[i];
+            p.id[j] = p.id[i];
+            j += 1;
+        }
+    }
+    p.truncate(j);
+    removed
+}

@@ -1,0 +1,176 @@
+//! One open-boundary zone: its plane, its buffer lattice and its rules.
+
+use super::Inflow;
+use crate::model::Model;
+use std::sync::Arc;
+
+/// What velocity the buffer takes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum VelocityRule {
+    /// The inflow's velocity at each buffer point.
+    Imposed,
+    /// The fluid's velocity 2h inside the plane, row by row (an outlet that lets the flow
+    /// leave as it comes).
+    ZeroGradient,
+}
+
+/// Where the buffer's free surface is.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LevelRule {
+    /// The inflow's elevation at each buffer point.
+    Imposed,
+    /// The fluid's own surface 2h inside the plane (elevation gauge), column by column.
+    Free,
+}
+
+/// How the buffer gets its density.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum DensityRule {
+    /// From the fluid, by the first-order corrected interpolation at the point mirrored
+    /// across the plane (as mDBC), extrapolated back.
+    Extrapolated,
+    /// ρ(p = ρ0 g (η − z)) under the buffer's level.
+    Hydrostatic,
+}
+
+/// A plane normal to x or y with the fluid on the side the normal points to.
+#[derive(Clone)]
+pub struct Zone {
+    /// 0: the plane is x = `at`; 1: y = `at` (3-D only).
+    pub axis: usize,
+    /// +1: the fluid lies at larger coordinates (an inlet at the upstream end); −1: smaller.
+    pub sign: f64,
+    pub at: f64,
+    /// Buffer layers of dp (8 in the paper; at least 2h/dp so the fluid has full support).
+    pub layers: u32,
+    /// Range of the other horizontal axis the zone covers (3-D; ignored in 2-D).
+    pub lateral: [f64; 2],
+    /// Vertical range of the lattice (bed to the highest level the surface may reach).
+    pub z: [f64; 2],
+    pub velocity: VelocityRule,
+    pub level: LevelRule,
+    pub density: DensityRule,
+    pub inflow: Arc<dyn Inflow>,
+}
+
+impl std::fmt::Debug for Zone {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Zone")
+            .field("axis", &self.axis)
+            .field("sign", &self.sign)
+            .field("at", &self.at)
+            .field("layers", &self.layers)
+            .field("lateral", &self.lateral)
+            .field("z", &self.z)
+            .field("velocity", &self.velocity)
+            .field("level", &self.level)
+            .field("density", &self.density)
+            .finish_non_exhaustive()
+    }
+}
+
+impl Zone {
+    /// An x-normal zone with the paper's defaults: 8 layers, imposed velocity and level,
+    /// extrapolated density.
+    pub fn x_plane(at: f64, sign: f64, z: [f64; 2], inflow: Arc<dyn Inflow>) -> Self {
+        Self {
+            axis: 0,
+            sign,
+            at,
+            layers: 8,
+            lateral: [0.0, 0.0],
+            z,
+            velocity: VelocityRule::Imposed,
+            level: LevelRule::Imposed,
+            density: DensityRule::Extrapolated,
+            inflow,
+        }
+    }
+
+    pub fn lateral_axis(&self) -> usize {
+        1 - self.axis
+    }
+
+    /// Signed distance from the plane, positive on the fluid side.
+    #[inline]
+    pub fn depth_in(&self, x: &[f64; 3]) -> f64 {
+        self.sign * (x[self.axis] - self.at)
+    }
+
+    /// The point of a row at signed distance d from the plane.
+    #[inline]
+    pub fn point(&self, row: [f64; 2], d: f64) -> [f64; 3] {
+        let mut x = [0.0; 3];
+        x[self.axis] = self.at + self.sign * d;
+        x[self.lateral_axis()] = row[0];
+        x[2] = row[1];
+        x
+    }
+
+    /// Whether x lies across the plane from the fluid within the zone's lateral range.
+    #[inline]
+    pub fn outside(&self, x: &[f64; 3], dim3: bool) -> bool {
+        if self.depth_in(x) >= 0.0 {
+            return false;
+        }
+        let l = x[self.lateral_axis()];
+        !dim3 || (l >= self.lateral[0] && l <= self.lateral[1])
+    }
+
+    /// (lateral, z) of each row on the dp lattice (min + (i + ½) dp, as the fluid blocks).
+    pub fn rows(&self, dim3: bool, dp: f64) -> Vec<[f64; 2]> {
+        let n = |a: f64, b: f64| ((b - a) / dp).round().max(0.0) as i64;
+        let lat: Vec<f64> = if dim3 {
+            (0..n(self.lateral[0], self.lateral[1]).max(1))
+                .map(|i| self.lateral[0] + (i as f64 + 0.5) * dp)
+                .collect()
+        } else {
+            vec![0.0]
+        };
+        let mut rows = vec![];
+        for &l in &lat {
+            for j in 0..n(self.z[0], self.z[1]) {
+                rows.push([l, self.z[0] + (j as f64 + 0.5) * dp]);
+            }
+        }
+        rows
+    }
+
+    pub(super) fn check(&self, model: &Model) -> Result<(), String> {
+        let dim3 = model.dim.n() == 3;
+        if self.axis > 1 || (!dim3 && self.axis != 0) {
+            return Err(format!(
+                "axis {} (allowed: 0 = x, or 1 = y in 3-D)",
+                self.axis
+            ));
+        }
+        if self.sign != 1.0 && self.sign != -1.0 {
+            return Err(format!("normal sign {} (allowed: +1 or −1)", self.sign));
+        }
+        if self.layers == 0 {
+            return Err("0 layers (allowed: at least 1; 8 is the paper's)".into());
+        }
+        if self.z[1] - self.z[0] < model.dp {
+            return Err(format!(
+                "vertical range {:?} (allowed: at least one dp = {} high)",
+                self.z, model.dp
+            ));
+        }
+        let far = self.at - self.sign * self.layers as f64 * model.dp;
+        let d = &model.domain;
+        let (lo, hi) = (d.min[self.axis], d.max[self.axis]);
+        if far < lo || far > hi || self.at < lo || self.at > hi {
+            return Err(format!(
+                "buffer from {} to {} on axis {} leaves the domain [{lo}, {hi}]",
+                self.at, far, self.axis
+            ));
+        }
+        if self.z[0] < d.min[2] || self.z[1] > d.max[2] {
+            return Err(format!(
+                "vertical range {:?} leaves the domain [{}, {}]",
+                self.z, d.min[2], d.max[2]
+            ));
+        }
+        Ok(())
+    }
+}
