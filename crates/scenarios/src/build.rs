@@ -12,6 +12,8 @@ pub struct Built {
     pub state: State,
     pub n_fluid: usize,
     pub n_wall: usize,
+    /// The inlet and outlet, when the scene has any (already initialised in `state`).
+    pub open: Option<sph_core::OpenBoundaries>,
 }
 
 impl Built {
@@ -77,7 +79,7 @@ pub fn build(scene: &Scene, dp: Option<f64>) -> Result<Built, crate::validate::S
             min: d.min,
             max: d.max,
         },
-        None => default_domain(&g, h, dim),
+        None => crate::inflow::grow_domain(&scene, default_domain(&g, h, dim), dp, h),
     };
     let periodic = scene
         .domain
@@ -146,7 +148,7 @@ pub fn build(scene: &Scene, dp: Option<f64>) -> Result<Built, crate::validate::S
             (g.walls.len() + i) as u32,
         );
     }
-    let state = State {
+    let mut state = State {
         time: 0.0,
         step: 0,
         dt_next: model.dt_initial(),
@@ -155,7 +157,22 @@ pub fn build(scene: &Scene, dp: Option<f64>) -> Result<Built, crate::validate::S
         first_removal_time: None,
         open: Default::default(),
     };
+    let zones = crate::inflow::zones(&scene, &model)?;
+    let open = if zones.is_empty() {
+        None
+    } else {
+        let ob = sph_core::OpenBoundaries::new(&model, zones).map_err(|e| {
+            crate::validate::SceneError::Range {
+                field: "inlet/outlet".into(),
+                value: e,
+                allowed: "zones inside the domain (give a larger `domain`)".into(),
+            }
+        })?;
+        ob.init(&model, &mut state);
+        Some(ob)
+    };
     Ok(Built {
+        open,
         n_fluid: g.fluid.len(),
         n_wall: g.walls.len(),
         scene,

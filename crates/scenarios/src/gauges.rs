@@ -11,10 +11,11 @@ pub fn header(g: &Gauge) -> &'static str {
         Gauge::Velocity { .. } => "time_s,u_m_s,v_m_s,w_m_s",
         Gauge::Elevation { .. } => "time_s,elevation_m",
         Gauge::Front { .. } => "time_s,front_x_m",
+        Gauge::Profile { .. } => crate::profiles::HEADER,
     }
 }
 
-/// One sample of a gauge (the columns after time).
+/// One sample of a gauge (the columns after time); profiles are sampled by `profiles`.
 pub fn sample(g: &Gauge, model: &Model, grid: &Grid, p: &Particles) -> Vec<f64> {
     match g {
         Gauge::Pressure { at, .. } => vec![sample_point(model, grid, p, *at).pressure],
@@ -38,5 +39,6 @@ pub fn sample(g: &Gauge, model: &Model, grid: &Grid, p: &Particles) -> Vec<f64> 
                 .fold(f64::NEG_INFINITY, f64::max);
             vec![x + 0.5 * model.dp]
         }
+        Gauge::Profile { .. } => vec![],
     }
 }

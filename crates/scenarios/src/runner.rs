@@ -50,6 +50,7 @@ pub fn run(
         state: initial,
         n_fluid,
         n_wall,
+        open,
     } = built;
     let resumed = resume.is_some();
     let (mut state, mut counters) = resume.unwrap_or((initial, Counters::default()));
@@ -61,11 +62,20 @@ pub fn run(
             serde_json::to_string_pretty(&scene).expect("scene serialises"),
         )?;
     }
+    // Profiles are not time series: they go to their own files at the end.
+    let in_series: Vec<bool> = scene
+        .gauges
+        .iter()
+        .map(|g| !matches!(g, crate::scene::Gauge::Profile { .. }))
+        .collect();
     let specs: Vec<(String, &'static str)> = scene
         .gauges
         .iter()
-        .map(|g| (g.name().to_string(), gauges::header(g)))
+        .zip(&in_series)
+        .filter(|g| *g.1)
+        .map(|(g, _)| (g.name().to_string(), gauges::header(g)))
         .collect();
+    let mut profiles = crate::profiles::Recorder::for_scene(&scene.gauges, model.dp);
     let writer = Writer::start(&opts.out, &specs, resumed.then_some(state.time))?;
     let mut series: Vec<(String, Series)> = specs.iter().map(|s| (s.0.clone(), vec![])).collect();
     let mut scratch = Scratch::new(&model);
@@ -89,10 +99,19 @@ pub fn run(
         |state: &mut State, scratch: &mut Scratch, counters: &mut Counters, force_ckpt: bool| {
             if state.time >= counters.next_gauge as f64 * gi - 1e-12 {
                 scratch.ensure_sorted(state);
-                let rows: Vec<Vec<f64>> = scene
+                let all: Vec<Vec<f64>> = scene
                     .gauges
                     .iter()
                     .map(|g| gauges::sample(g, &model, &scratch.grid, &state.particles))
+                    .collect();
+                for r in profiles.iter_mut() {
+                    r.sample(state.time, &all, &model, &scratch.grid, &state.particles);
+                }
+                let rows: Vec<Vec<f64>> = all
+                    .into_iter()
+                    .zip(&in_series)
+                    .filter(|r| *r.1)
+                    .map(|r| r.0)
                     .collect();
                 for (s, r) in series.iter_mut().zip(&rows) {
                     s.1.push((state.time, r.clone()));
@@ -134,7 +153,11 @@ pub fn run(
     }
     while state.time < end - 1e-12 {
         let n = state.particles.len();
-        match step(&model, &mut state, &mut scratch) {
+        let stepped = match &open {
+            Some(ob) => ob.step(&model, &mut state, &mut scratch),
+            None => step(&model, &mut state, &mut scratch),
+        };
+        match stepped {
             Ok(r) => {
                 steps += 1;
                 particle_steps += n as u128;
@@ -167,6 +190,9 @@ pub fn run(
     }
     progress.finish();
     writer.finish()?;
+    for r in &profiles {
+        r.write(&opts.out)?;
+    }
     let wall = t0.elapsed().as_secs_f64();
     let mut warnings = vec![];
     if state.removed_out_of_domain > 0 {
@@ -197,6 +223,9 @@ pub fn run(
         bytes_per_particle: scratch.bytes_per_particle(state.particles.len()),
         threads: rayon::current_num_threads(),
         removed_out_of_domain: state.removed_out_of_domain,
+        open_boundaries: open
+            .as_ref()
+            .map(|_| crate::summary::OpenBalance::of(&state)),
         warnings,
         error: instability.as_ref().map(|e| e.to_string()),
     };

@@ -25,6 +25,11 @@ pub struct Scene {
     pub walls: Vec<Wall>,
     #[serde(default)]
     pub damping: Vec<Damping>,
+    /// Open boundaries (`scene_open`): a wave-making inlet and an outlet.
+    #[serde(default)]
+    pub inlet: Option<crate::scene_open::Inlet>,
+    #[serde(default)]
+    pub outlet: Option<crate::scene_open::Outlet>,
     #[serde(default)]
     pub gauges: Vec<Gauge>,
     #[serde(default)]
@@ -228,6 +233,23 @@ pub enum Gauge {
     /// The leading edge of the fluid: the largest x of fluid particles below z_max (a surge
     /// front), plus dp/2.
     Front { name: String, z_max: f64 },
+    /// Velocity along the vertical line at (x, y) from z_min to z_max every dz (default dp/2),
+    /// at the first sample at or after each of `times` and at the highest sample of the
+    /// elevation gauge `at_max_of`; written to gauges/NAME_profile.csv at the end.
+    Profile {
+        name: String,
+        x: f64,
+        #[serde(default)]
+        y: f64,
+        z_min: f64,
+        z_max: f64,
+        #[serde(default)]
+        dz: Option<f64>,
+        #[serde(default)]
+        times: Vec<f64>,
+        #[serde(default)]
+        at_max_of: Option<String>,
+    },
 }
 
 impl Gauge {
@@ -236,7 +258,8 @@ impl Gauge {
             Gauge::Pressure { name, .. }
             | Gauge::Velocity { name, .. }
             | Gauge::Elevation { name, .. }
-            | Gauge::Front { name, .. } => name,
+            | Gauge::Front { name, .. }
+            | Gauge::Profile { name, .. } => name,
         }
     }
 }

@@ -24,7 +24,42 @@ pub struct Summary {
     pub bytes_per_particle: f64,
     pub threads: usize,
     pub removed_out_of_domain: u64,
+    /// Particle (mass) balance through the inlet and outlet; absent without them.
+    #[serde(default)]
+    pub open_boundaries: Option<OpenBalance>,
     pub warnings: Vec<String>,
     /// Set when the run stopped on an instability.
     pub error: Option<String>,
+}
+
+/// The fluid balance of a run with open boundaries, in particles (all of one mass).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct OpenBalance {
+    pub initial: u64,
+    pub created: u64,
+    pub removed: u64,
+    pub removed_out_of_domain: u64,
+    pub present: u64,
+    /// (present − (initial + created − removed − out of domain)) / initial: zero when every
+    /// particle is accounted for.
+    pub closure_error: f64,
+    /// (present − initial) / initial: the net change of fluid mass.
+    pub net_change: f64,
+}
+
+impl OpenBalance {
+    pub fn of(state: &sph_core::State) -> Self {
+        let b = state.open.balance;
+        let present = state.particles.count(sph_core::Kind::Fluid) as u64;
+        let out = state.removed_out_of_domain;
+        Self {
+            initial: b.initial,
+            created: b.created,
+            removed: b.removed,
+            removed_out_of_domain: out,
+            present,
+            closure_error: b.closure_error(present, out),
+            net_change: b.net_change(present),
+        }
+    }
 }

@@ -350,7 +350,7 @@ pub fn validate(s: &Scene) -> Result<(), SceneError> {
         o.checkpoint_interval >= 0.0,
         "≥ 0 s (0 = only at the end)",
     )?;
-    Ok(())
+    crate::validate_open::validate(s)
 }
 
 #[cfg(test)]

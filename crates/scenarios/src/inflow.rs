@@ -1,0 +1,231 @@
+//! Scene inlets and outlets → sph-core open-boundary zones, with the `waves` models adapted
+//! to sph-core's `Inflow` (sph-core knows no wave theory).
+
+use crate::scene::Scene;
+use crate::scene_open::{BufferDensity, Inlet, OutletLevel, OutletVelocity, WaveOrder, WaveSpec};
+use crate::validate::SceneError;
+use sph_core::open::{DensityRule, LevelRule, Still, VelocityRule, Zone};
+use sph_core::{Inflow, Model};
+use std::sync::Arc;
+use waves::{FocusedGroup, Order, PaperCase, RegularWave, TimeSeriesWave, WaveModel};
+
+/// A wave model in scene coordinates: z shifted by the still-water level, a start-up ramp,
+/// and an optional uniform current (the return flow that cancels a regular wave's drift).
+pub struct WaveInflow {
+    pub wave: Box<dyn WaveModel>,
+    pub swl: f64,
+    pub ramp: f64,
+    pub current: f64,
+}
+
+impl WaveInflow {
+    /// ½(1 − cos πt/T_ramp) for t < T_ramp: no jump at the start, which would send a shock
+    /// (and a spurious long wave) down the flume.
+    fn factor(&self, t: f64) -> f64 {
+        if self.ramp <= 0.0 || t >= self.ramp {
+            1.0
+        } else if t <= 0.0 {
+            0.0
+        } else {
+            0.5 * (1.0 - (std::f64::consts::PI * t / self.ramp).cos())
+        }
+    }
+}
+
+impl Inflow for WaveInflow {
+    fn elevation(&self, t: f64, x: f64, y: f64) -> f64 {
+        self.swl + self.factor(t) * self.wave.elevation(x, y, t)
+    }
+
+    fn velocity(&self, t: f64, x: f64, y: f64, z: f64) -> [f64; 3] {
+        let f = self.factor(t);
+        let v = self.wave.velocity(x, y, z - self.swl, t);
+        [f * (v[0] + self.current), f * v[1], f * v[2]]
+    }
+}
+
+fn order(o: WaveOrder) -> Order {
+    match o {
+        WaveOrder::Linear => Order::Linear,
+        WaveOrder::Second => Order::Second,
+    }
+}
+
+fn bad(field: &str, value: impl std::fmt::Display, allowed: impl Into<String>) -> SceneError {
+    SceneError::Range {
+        field: field.into(),
+        value: value.to_string(),
+        allowed: allowed.into(),
+    }
+}
+
+/// The wave model of an inlet (gravity from the scene, so the SPH and the theory agree).
+pub fn wave_model(inlet: &Inlet, g: f64) -> Result<Option<Box<dyn WaveModel>>, SceneError> {
+    let depth = inlet.still_water_level - inlet.bed;
+    let err = |f: &str, e: &dyn std::fmt::Display| bad(f, e, "values the wave model accepts");
+    Ok(Some(match &inlet.wave {
+        WaveSpec::Still => return Ok(None),
+        WaveSpec::Regular {
+            height,
+            period,
+            order: o,
+            phase,
+        } => Box::new(
+            RegularWave::new(*height, *period, depth)
+                .and_then(|w| w.with_gravity(g))
+                .and_then(|w| w.with_phase(*phase))
+                .map_err(|e| err("inlet.wave.regular", &e))?
+                .with_order(order(*o)),
+        ),
+        WaveSpec::Focused {
+            case,
+            amplitude,
+            peak_period,
+            order: o,
+            components,
+            focus_x,
+            focus_t,
+        } => {
+            let b = match (case, amplitude, peak_period) {
+                (Some(c), None, None) => {
+                    let pc = PaperCase::from_name(c).ok_or_else(|| {
+                        bad(
+                            "inlet.wave.focused.case",
+                            c,
+                            "T12NB3, T12BR1, T12BR2, T14NB3, T14BR1 or T14BR2",
+                        )
+                    })?;
+                    if (depth - PaperCase::DEPTH).abs() > 1e-9 {
+                        return Err(bad(
+                            "inlet.still_water_level",
+                            inlet.still_water_level,
+                            format!("bed + {} m: the paper cases are for 1 m depth", PaperCase::DEPTH),
+                        ));
+                    }
+                    pc.group()
+                }
+                (None, Some(a), Some(tp)) => FocusedGroup::builder(*a, *tp, depth),
+                _ => {
+                    return Err(bad(
+                        "inlet.wave.focused",
+                        "case/amplitude/peak_period",
+                        "either `case` alone or both `amplitude` and `peak_period`",
+                    ))
+                }
+            };
+            Box::new(
+                b.components(*components)
+                    .order(order(*o))
+                    .gravity(g)
+                    .focus(*focus_x, *focus_t)
+                    .build()
+                    .map_err(|e| err("inlet.wave.focused", &e))?,
+            )
+        }
+        WaveSpec::TimeSeries { path } => Box::new(
+            TimeSeriesWave::from_path(path, depth)
+                .map_err(|e| err("inlet.wave.time_series.path", &e))?,
+        ),
+    }))
+}
+
+/// The mean volume flux per unit width through x of a periodic wave, ∫∫ u dz dt / T from
+/// the bed to the surface (the Stokes drift a closed flume returns), by the midpoint rule.
+pub fn mean_flux(w: &dyn WaveModel, x: f64, period: f64) -> f64 {
+    let (nt, nz) = (200, 200);
+    let h = w.depth();
+    let mut q = 0.0;
+    for i in 0..nt {
+        let t = (i as f64 + 0.5) * period / nt as f64;
+        let eta = w.elevation(x, 0.0, t);
+        let dz = (h + eta) / nz as f64;
+        for j in 0..nz {
+            let z = -h + (j as f64 + 0.5) * dz;
+            q += w.velocity(x, 0.0, z, t)[0] * dz;
+        }
+    }
+    q / nt as f64
+}
+
+fn density(d: BufferDensity) -> DensityRule {
+    match d {
+        BufferDensity::Extrapolated => DensityRule::Extrapolated,
+        BufferDensity::Hydrostatic => DensityRule::Hydrostatic,
+    }
+}
+
+/// The zones of a scene (empty without inlet and outlet).
+pub fn zones(scene: &Scene, model: &Model) -> Result<Vec<Zone>, SceneError> {
+    let lateral = |y: Option<[f64; 2]>| y.unwrap_or([model.domain.min[1], model.domain.max[1]]);
+    let mut out = vec![];
+    if let Some(i) = &scene.inlet {
+        let inflow: Arc<dyn Inflow> = match wave_model(i, model.g_abs())? {
+            None => Arc::new(Still {
+                level: i.still_water_level,
+            }),
+            Some(w) => {
+                let current = match (&i.wave, i.return_current) {
+                    (WaveSpec::Regular { period, .. }, true) => {
+                        -mean_flux(&*w, i.x, *period) / w.depth()
+                    }
+                    _ => 0.0,
+                };
+                Arc::new(WaveInflow {
+                    wave: w,
+                    swl: i.still_water_level,
+                    ramp: i.ramp,
+                    current,
+                })
+            }
+        };
+        let mut z = Zone::x_plane(i.x, 1.0, [i.bed, i.z_max], inflow);
+        z.layers = i.layers;
+        z.lateral = lateral(i.y);
+        z.density = density(i.density);
+        out.push(z);
+    }
+    if let Some(o) = &scene.outlet {
+        let mut z = Zone::x_plane(
+            o.x,
+            -1.0,
+            [o.bed, o.z_max],
+            Arc::new(Still {
+                level: o.still_water_level,
+            }),
+        );
+        z.layers = o.layers;
+        z.lateral = lateral(o.y);
+        z.density = density(o.density);
+        z.velocity = match o.velocity {
+            OutletVelocity::ZeroGradient => VelocityRule::ZeroGradient,
+            OutletVelocity::Still => VelocityRule::Imposed,
+        };
+        z.level = match o.level {
+            OutletLevel::Still => LevelRule::Imposed,
+            OutletLevel::Free => LevelRule::Free,
+        };
+        out.push(z);
+    }
+    Ok(out)
+}
+
+/// The default domain grown to hold the inlet and outlet buffers (and 2h beyond them), so
+/// the grid never drops a buffer particle as "out of the domain".
+pub fn grow_domain(scene: &Scene, mut d: sph_core::Aabb, dp: f64, h: f64) -> sph_core::Aabb {
+    let planes = scene
+        .inlet
+        .iter()
+        .map(|i| (i.x - i.layers as f64 * dp, i.z_max))
+        .chain(
+            scene
+                .outlet
+                .iter()
+                .map(|o| (o.x + o.layers as f64 * dp, o.z_max)),
+        );
+    for (x, z) in planes {
+        d.min[0] = d.min[0].min(x - 2.0 * h);
+        d.max[0] = d.max[0].max(x + 2.0 * h);
+        d.max[2] = d.max[2].max(z + 2.0 * h);
+    }
+    d
+}

@@ -1,0 +1,144 @@
+//! The `inlet` and `outlet` sections of a scene: x-normal open boundaries (PHYSICS.md "Open
+//! boundaries"), the inlet driven by a wave model of the `waves` crate.
+
+use serde::{Deserialize, Serialize};
+
+fn eight() -> u32 {
+    8
+}
+fn yes() -> bool {
+    true
+}
+fn components() -> usize {
+    128
+}
+
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum BufferDensity {
+    /// Corrected interpolation from the fluid across the plane (as mDBC).
+    #[default]
+    Extrapolated,
+    Hydrostatic,
+}
+
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum WaveOrder {
+    #[default]
+    Linear,
+    Second,
+}
+
+/// The wave an inlet makes. Coordinates of the wave are the scene's x and y; its z is
+/// measured from the inlet's still-water level.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, rename_all = "snake_case")]
+pub enum WaveSpec {
+    /// Zero velocity at the still-water level.
+    Still,
+    /// A regular wave of height H (m, crest to trough) and period T (s), crest at x = 0 at
+    /// t = 0 plus `phase` (rad).
+    Regular {
+        height: f64,
+        period: f64,
+        #[serde(default)]
+        order: WaveOrder,
+        #[serde(default)]
+        phase: f64,
+    },
+    /// A focused group (Gaussian amplitude spectrum, the paper's Eq. 11–12): a paper `case`
+    /// ("T12NB3", …) or `amplitude` A (m) and `peak_period` Tp (s); linear focus at
+    /// (`focus_x`, `focus_t`).
+    Focused {
+        #[serde(default)]
+        case: Option<String>,
+        #[serde(default)]
+        amplitude: Option<f64>,
+        #[serde(default)]
+        peak_period: Option<f64>,
+        #[serde(default = "second")]
+        order: WaveOrder,
+        #[serde(default = "components")]
+        components: usize,
+        #[serde(default)]
+        focus_x: f64,
+        #[serde(default)]
+        focus_t: f64,
+    },
+    /// The paper's time-series input (the `waves` crate's CSV v1), path relative to the
+    /// working directory.
+    TimeSeries { path: String },
+}
+
+fn second() -> WaveOrder {
+    WaveOrder::Second
+}
+
+/// An inlet at x with the fluid on its +x side; buffer layers lie at x − layers·dp … x.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Inlet {
+    pub x: f64,
+    #[serde(default = "eight")]
+    pub layers: u32,
+    /// Height of the bed (m): the lowest buffer row lies dp/2 above it.
+    pub bed: f64,
+    pub still_water_level: f64,
+    /// Highest level the surface may reach at the inlet (top of the buffer lattice).
+    pub z_max: f64,
+    /// Lateral range [y_min, y_max] in 3-D (default: the domain's).
+    #[serde(default)]
+    pub y: Option<[f64; 2]>,
+    #[serde(default)]
+    pub density: BufferDensity,
+    pub wave: WaveSpec,
+    /// Seconds over which η and u rise from 0 (half a cosine); 0 = none.
+    #[serde(default)]
+    pub ramp: f64,
+    /// Regular waves: cancel the mean mass flux of the wave (its Stokes drift through the
+    /// plane) with a uniform return current, as a closed flume does, so the mean level
+    /// does not rise.
+    #[serde(default = "yes")]
+    pub return_current: bool,
+}
+
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum OutletVelocity {
+    /// The fluid's velocity 2h inside the plane.
+    #[default]
+    ZeroGradient,
+    /// Zero.
+    Still,
+}
+
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum OutletLevel {
+    /// The still-water level.
+    #[default]
+    Still,
+    /// The fluid's own surface 2h inside the plane.
+    Free,
+}
+
+/// An outlet at x with the fluid on its −x side; buffer layers lie at x … x + layers·dp.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Outlet {
+    pub x: f64,
+    #[serde(default = "eight")]
+    pub layers: u32,
+    pub bed: f64,
+    pub still_water_level: f64,
+    pub z_max: f64,
+    #[serde(default)]
+    pub y: Option<[f64; 2]>,
+    #[serde(default)]
+    pub density: BufferDensity,
+    #[serde(default)]
+    pub velocity: OutletVelocity,
+    #[serde(default)]
+    pub level: OutletLevel,
+}

@@ -1,0 +1,174 @@
+//! Range checks of the `inlet` and `outlet` sections and of velocity-profile gauges.
+
+use crate::scene::{Gauge, Scene};
+use crate::scene_open::WaveSpec;
+use crate::validate::SceneError;
+
+fn range(field: &str, value: f64, ok: bool, allowed: &str) -> Result<(), SceneError> {
+    if ok && value.is_finite() {
+        Ok(())
+    } else {
+        Err(SceneError::Range {
+            field: field.into(),
+            value: format!("{value}"),
+            allowed: allowed.into(),
+        })
+    }
+}
+
+/// The checks shared by inlets and outlets: position, layers and vertical range.
+fn plane(
+    f: &str,
+    s: &Scene,
+    x: f64,
+    layers: u32,
+    bed: f64,
+    swl: f64,
+    z_max: f64,
+) -> Result<(), SceneError> {
+    range(&format!("{f}.x"), x, true, "a finite position (m)")?;
+    range(
+        &format!("{f}.layers"),
+        layers as f64,
+        (1..=64).contains(&layers),
+        "1 to 64 layers (8 is the paper's; at least 2h/dp gives the fluid full support)",
+    )?;
+    range(&format!("{f}.bed"), bed, true, "a finite height (m)")?;
+    range(
+        &format!("{f}.still_water_level"),
+        swl,
+        swl > bed + s.dp,
+        &format!("above bed + dp = {} m", bed + s.dp),
+    )?;
+    range(
+        &format!("{f}.z_max"),
+        z_max,
+        z_max >= swl,
+        &format!("at or above still_water_level = {swl} m"),
+    )
+}
+
+pub fn validate(s: &Scene) -> Result<(), SceneError> {
+    if let Some(i) = &s.inlet {
+        plane("inlet", s, i.x, i.layers, i.bed, i.still_water_level, i.z_max)?;
+        range(
+            "inlet.ramp",
+            i.ramp,
+            i.ramp >= 0.0 && i.ramp <= s.end_time,
+            "0 ≤ ramp ≤ end_time (s)",
+        )?;
+        let room = i.z_max - i.still_water_level;
+        match &i.wave {
+            WaveSpec::Still | WaveSpec::TimeSeries { .. } => {}
+            WaveSpec::Regular { height, period, .. } => {
+                range(
+                    "inlet.wave.regular.height",
+                    *height,
+                    *height > 0.0 && 0.5 * height <= room,
+                    &format!("0 < height ≤ 2 (z_max − still_water_level) = {} m", 2.0 * room),
+                )?;
+                range(
+                    "inlet.wave.regular.period",
+                    *period,
+                    *period > 0.0 && *period <= 100.0,
+                    "0 < period ≤ 100 s",
+                )?;
+            }
+            WaveSpec::Focused {
+                amplitude,
+                peak_period,
+                components,
+                ..
+            } => {
+                if let Some(a) = amplitude {
+                    range(
+                        "inlet.wave.focused.amplitude",
+                        *a,
+                        *a > 0.0 && *a <= room,
+                        &format!("0 < amplitude ≤ z_max − still_water_level = {room} m"),
+                    )?;
+                }
+                if let Some(t) = peak_period {
+                    range(
+                        "inlet.wave.focused.peak_period",
+                        *t,
+                        *t > 0.0 && *t <= 100.0,
+                        "0 < peak_period ≤ 100 s",
+                    )?;
+                }
+                range(
+                    "inlet.wave.focused.components",
+                    *components as f64,
+                    (4..=1024).contains(components),
+                    "4 to 1024 components",
+                )?;
+            }
+        }
+    }
+    if let Some(o) = &s.outlet {
+        plane("outlet", s, o.x, o.layers, o.bed, o.still_water_level, o.z_max)?;
+        if let Some(i) = &s.inlet {
+            range(
+                "outlet.x",
+                o.x,
+                o.x > i.x,
+                &format!("downstream of inlet.x = {} m", i.x),
+            )?;
+        }
+    }
+    for (gi, g) in s.gauges.iter().enumerate() {
+        if let Gauge::Profile {
+            z_min,
+            z_max,
+            dz,
+            times,
+            at_max_of,
+            ..
+        } = g
+        {
+            range(
+                &format!("gauges[{gi}].profile.z_max"),
+                *z_max,
+                z_max > z_min,
+                &format!("above z_min = {z_min} m"),
+            )?;
+            if let Some(d) = dz {
+                range(
+                    &format!("gauges[{gi}].profile.dz"),
+                    *d,
+                    *d > 0.0 && *d <= z_max - z_min,
+                    "0 < dz ≤ z_max − z_min (m)",
+                )?;
+            }
+            for (k, t) in times.iter().enumerate() {
+                range(
+                    &format!("gauges[{gi}].profile.times[{k}]"),
+                    *t,
+                    *t >= 0.0 && *t <= s.end_time,
+                    "0 ≤ t ≤ end_time (s)",
+                )?;
+            }
+            if let Some(name) = at_max_of {
+                let ok = s
+                    .gauges
+                    .iter()
+                    .any(|e| matches!(e, Gauge::Elevation { name: n, .. } if n == name));
+                if !ok {
+                    return Err(SceneError::Range {
+                        field: format!("gauges[{gi}].profile.at_max_of"),
+                        value: format!("\"{name}\""),
+                        allowed: "the name of an elevation gauge of this scene".into(),
+                    });
+                }
+            }
+            if times.is_empty() && at_max_of.is_none() {
+                return Err(SceneError::Range {
+                    field: format!("gauges[{gi}].profile"),
+                    value: "no times and no at_max_of".into(),
+                    allowed: "`times`, `at_max_of` or both".into(),
+                });
+            }
+        }
+    }
+    Ok(())
+}
