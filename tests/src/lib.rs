@@ -38,6 +38,20 @@ pub fn run_scene(scene: &Scene, dp: Option<f64>, until: Option<f64>, tag: &str) 
     run(b, None, &opts).expect("run completes its I/O")
 }
 
+/// As `run_scene`, also returning the run directory (for `compare waves` analyses).
+pub fn run_scene_dir(
+    scene: &Scene,
+    dp: Option<f64>,
+    until: Option<f64>,
+    tag: &str,
+) -> (RunResult, PathBuf) {
+    let r = run_scene(scene, dp, until, tag);
+    let dir = std::env::temp_dir()
+        .join(format!("spindrift-tests-{}", std::process::id()))
+        .join(tag);
+    (r, dir)
+}
+
 pub fn series<'a>(r: &'a RunResult, name: &str) -> &'a Series {
     &r.gauges
         .iter()

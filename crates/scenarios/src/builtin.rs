@@ -24,6 +24,18 @@ pub const SCENES: &[(&str, &str)] = &[
         include_str!("../../../scenes/bench-2d-mdbc.json"),
     ),
     ("bench-3d", include_str!("../../../scenes/bench-3d.json")),
+    (
+        "waves-regular-2d",
+        include_str!("../../../scenes/waves-regular-2d.json"),
+    ),
+    (
+        "waves-focused-2d",
+        include_str!("../../../scenes/waves-focused-2d.json"),
+    ),
+    (
+        "open-still-3d",
+        include_str!("../../../scenes/open-still-3d.json"),
+    ),
 ];
 
 /// The scene `spindrift run` runs with no argument.

@@ -99,7 +99,10 @@ pub fn wave_model(inlet: &Inlet, g: f64) -> Result<Option<Box<dyn WaveModel>>, S
                         return Err(bad(
                             "inlet.still_water_level",
                             inlet.still_water_level,
-                            format!("bed + {} m: the paper cases are for 1 m depth", PaperCase::DEPTH),
+                            format!(
+                                "bed + {} m: the paper cases are for 1 m depth",
+                                PaperCase::DEPTH
+                            ),
                         ));
                     }
                     pc.group()

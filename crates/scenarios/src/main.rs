@@ -64,7 +64,7 @@ enum Cmd {
     },
     /// Compare a finished run with published data and write errors and plots.
     Compare {
-        /// Which reference: kleefsman.
+        /// Which reference: kleefsman (MARIN data) or waves (the inlet's own wave theory).
         case: String,
         run_dir: PathBuf,
         /// Folder with the reference tables.
@@ -149,10 +149,20 @@ fn main() -> ExitCode {
             run_dir,
             reference,
         } => {
+            if case == "waves" {
+                return match scenarios::compare_waves::analyse(&run_dir) {
+                    Ok(r) => {
+                        print!("{}", scenarios::compare_waves::markdown(&r));
+                        println!("wrote {}", run_dir.join("compare").display());
+                        ExitCode::SUCCESS
+                    }
+                    Err(e) => fail(1, &e),
+                };
+            }
             if case != "kleefsman" {
                 return fail(
                     2,
-                    &format!("compare: case `{case}` unknown; allowed: kleefsman"),
+                    &format!("compare: case `{case}` unknown; allowed: kleefsman, waves"),
                 );
             }
             match compare::kleefsman(&run_dir, &reference) {

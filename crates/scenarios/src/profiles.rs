@@ -84,7 +84,9 @@ impl Recorder {
     /// gauges/NAME_profile.csv: every capture, the at-maximum one last (its elevation in a
     /// comment line).
     pub fn write(&self, dir: &Path) -> std::io::Result<()> {
-        let path = dir.join("gauges").join(format!("{}_profile.csv", self.name));
+        let path = dir
+            .join("gauges")
+            .join(format!("{}_profile.csv", self.name));
         let mut f = std::io::BufWriter::new(std::fs::File::create(path)?);
         writeln!(f, "{HEADER}")?;
         let row = |f: &mut dyn Write, t: f64, q: &ProfilePoint| {
@@ -101,7 +103,10 @@ impl Recorder {
             }
         }
         if let Some((t, eta, pts)) = &self.at_max {
-            writeln!(f, "# at the maximum elevation {eta:.6} m of the gauge, t = {t:.6} s")?;
+            writeln!(
+                f,
+                "# at the maximum elevation {eta:.6} m of the gauge, t = {t:.6} s"
+            )?;
             for q in pts {
                 row(&mut f, *t, q)?;
             }

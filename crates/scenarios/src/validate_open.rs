@@ -50,7 +50,15 @@ fn plane(
 
 pub fn validate(s: &Scene) -> Result<(), SceneError> {
     if let Some(i) = &s.inlet {
-        plane("inlet", s, i.x, i.layers, i.bed, i.still_water_level, i.z_max)?;
+        plane(
+            "inlet",
+            s,
+            i.x,
+            i.layers,
+            i.bed,
+            i.still_water_level,
+            i.z_max,
+        )?;
         range(
             "inlet.ramp",
             i.ramp,
@@ -65,7 +73,10 @@ pub fn validate(s: &Scene) -> Result<(), SceneError> {
                     "inlet.wave.regular.height",
                     *height,
                     *height > 0.0 && 0.5 * height <= room,
-                    &format!("0 < height ≤ 2 (z_max − still_water_level) = {} m", 2.0 * room),
+                    &format!(
+                        "0 < height ≤ 2 (z_max − still_water_level) = {} m",
+                        2.0 * room
+                    ),
                 )?;
                 range(
                     "inlet.wave.regular.period",
@@ -106,7 +117,15 @@ pub fn validate(s: &Scene) -> Result<(), SceneError> {
         }
     }
     if let Some(o) = &s.outlet {
-        plane("outlet", s, o.x, o.layers, o.bed, o.still_water_level, o.z_max)?;
+        plane(
+            "outlet",
+            s,
+            o.x,
+            o.layers,
+            o.bed,
+            o.still_water_level,
+            o.z_max,
+        )?;
         if let Some(i) = &s.inlet {
             range(
                 "outlet.x",

@@ -1,0 +1,83 @@
+//! Validation d (heavy, not in CI): the regular wave of validation a (h = 1 m, T = 1.2 s,
+//! H = 0.12 m) in a 3-D flume 0.5 m wide, periodic across its width, against the same flume in
+//! 2-D at the same dp. Reference: the 2-D run (a long-crested wave in a periodic flume is
+//! two-dimensional, so any difference is the 3-D implementation's: periodic neighbours, the
+//! buffer lattice across the width, mDBC in 3-D). Tolerance: wave height at x = L within 3% of
+//! the 2-D height. dp = 0.04 m is the coarsest spacing whose kernel fits the 0.5 m period
+//! (6h ≤ 0.5 m with coefh 1.2); the 3-D run holds about 50,000 particles for 9 s of
+//! simulated time (hours on two cores).
+//!
+//! cargo run --release -p spindrift-tests --example waves_3d_periodic [DP]
+
+use scenarios::compare_waves::analyse;
+use scenarios::scene::{Domain, FluidBlock, Wall};
+use spindrift_tests::*;
+
+fn flume(dim: u32, height: f64) -> scenarios::scene::Scene {
+    let mut s = builtin("waves-regular-2d");
+    let (l, width) = (2.25, 0.5);
+    let end = l + l / 4.0 + l;
+    s.dim = dim;
+    s.end_time = 9.0;
+    let inlet = s.inlet.as_mut().unwrap();
+    inlet.ramp = 1.2;
+    if let scenarios::scene_open::WaveSpec::Regular { height: h, .. } = &mut inlet.wave {
+        *h = height;
+    }
+    s.outlet.as_mut().unwrap().x = end;
+    let FluidBlock::Box { max, .. } = &mut s.fluid[0];
+    max[0] = end;
+    max[1] = width;
+    let Wall::Box { max, .. } = &mut s.walls[0] else {
+        unreachable!("the flume's bed is a box")
+    };
+    max[1] = width;
+    s.damping[0].x0 = l + l / 4.0;
+    s.damping[0].x1 = end;
+    s.gauges.retain(|g| g.name() == "eta_1L");
+    if dim == 3 {
+        let d = s.domain.get_or_insert(Domain {
+            min: [0.0; 3],
+            max: [0.0; 3],
+            periodic_x: false,
+            periodic_y: true,
+        });
+        d.max[1] = width;
+        d.periodic_y = true;
+        if let Some(Wall::Box { dry_faces, .. }) = s.walls.first_mut() {
+            dry_faces.extend(["-y".to_string(), "+y".to_string()]);
+        }
+        for g in &mut s.gauges {
+            if let scenarios::scene::Gauge::Elevation { y, .. } = g {
+                *y = 0.5 * width;
+            }
+        }
+    }
+    s
+}
+
+fn main() {
+    let dp: f64 = std::env::args()
+        .nth(1)
+        .map_or(0.04, |a| a.parse().expect("DP is a number"));
+    let mut heights = vec![];
+    for dim in [2, 3] {
+        let t = std::time::Instant::now();
+        let tag = format!("waves-{dim}d");
+        let (r, dir) = run_scene_dir(&flume(dim, 0.12), Some(dp), None, &tag);
+        assert!(r.instability.is_none(), "{:?}", r.instability);
+        let rep = analyse(&dir).expect("analysis");
+        let g = &rep.regular[0];
+        println!(
+            "{dim}-D: H = {:.4} m over {} waves, T = {:.4} s, {:.0} s wall",
+            g.height,
+            g.waves,
+            g.period,
+            t.elapsed().as_secs_f64()
+        );
+        heights.push(g.height);
+    }
+    let diff = heights[1] / heights[0] - 1.0;
+    println!("3-D against 2-D: {:+.2}% (tolerance 3%)", 100.0 * diff);
+    std::process::exit(if diff.abs() <= 0.03 { 0 } else { 1 });
+}

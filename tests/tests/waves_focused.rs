@@ -1,0 +1,38 @@
+//! Validations b and e (reduced for CI): the paper's focused group T12NB3 (A = 0.098 m,
+//! Tp = 1.2 s, h = 1 m, σ = 0.2898) made at an inlet 3 m upstream of the linear focus, in the
+//! paper's flume (damping over the last 3 m).
+//!
+//! Reference: second-order (Sharma and Dean) theory of the same group at x = 0, from the
+//! `waves` crate, which drives the inlet; the velocity profile is compared at each record's
+//! own crest time. The tolerances (crest within 5%, crest time within 0.05 s, u profile
+//! within 10%) need the paper's resolution (A/dp ≈ 8 at dp = 0.0125 m); CI runs dp = 0.1 and
+//! 0.05 m (A/dp = 1 and 2) in well under 90 s, so here it checks what those resolutions can
+//! honestly show: the crest arrives within 0.05 s of theory, and halving dp moves the crest
+//! toward the theory (validation e). The measured errors are printed and reported in
+//! docs/waves.md, with the dp = 0.025 m run of `waves-focused-2d`.
+
+use scenarios::compare_waves::analyse;
+use spindrift_tests::*;
+
+#[test]
+fn focused_group_crest_timing_and_convergence() {
+    let scene = builtin("waves-focused-2d");
+    let mut crest = vec![];
+    for (dp, tag) in [(0.1, "focused-dp010"), (0.05, "focused-dp005")] {
+        let t = std::time::Instant::now();
+        let (r, dir) = run_scene_dir(&scene, Some(dp), Some(6.5), tag);
+        assert!(r.instability.is_none(), "{:?}", r.instability);
+        let rep = analyse(&dir).expect("analysis");
+        println!("dp = {dp}: wall time {:.1} s", t.elapsed().as_secs_f64());
+        print!("{}", scenarios::compare_waves::markdown(&rep));
+        let f = rep.focus.expect("focus gauge");
+        assert!(f.time_error.abs() <= 0.05, "{f:?}");
+        crest.push(f.crest_error);
+        assert_eq!(r.summary.open_boundaries.unwrap().closure_error, 0.0);
+    }
+    println!(
+        "crest error: dp 0.1 {:+.3}, dp 0.05 {:+.3}",
+        crest[0], crest[1]
+    );
+    assert!(crest[1].abs() < crest[0].abs(), "{crest:?}");
+}
