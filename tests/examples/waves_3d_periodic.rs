@@ -13,10 +13,11 @@ use scenarios::compare_waves::analyse;
 use scenarios::scene::{Domain, FluidBlock, Wall};
 use spindrift_tests::*;
 
-fn flume(dim: u32, height: f64) -> scenarios::scene::Scene {
+fn flume(dim: u32, height: f64, dp: f64) -> scenarios::scene::Scene {
     let mut s = builtin("waves-regular-2d");
-    let (l, width) = (2.25, 0.5);
-    let end = l + l / 4.0 + l;
+    let width = 0.5;
+    // On the dp lattice: the fluid must reach the outlet plane exactly.
+    let end = (5.05 / dp).round() * dp;
     s.dim = dim;
     s.end_time = 9.0;
     let inlet = s.inlet.as_mut().unwrap();
@@ -32,7 +33,7 @@ fn flume(dim: u32, height: f64) -> scenarios::scene::Scene {
         unreachable!("the flume's bed is a box")
     };
     max[1] = width;
-    s.damping[0].x0 = l + l / 4.0;
+    s.damping[0].x0 = 2.8;
     s.damping[0].x1 = end;
     s.gauges.retain(|g| g.name() == "eta_1L");
     if dim == 3 {
@@ -64,7 +65,7 @@ fn main() {
     for dim in [2, 3] {
         let t = std::time::Instant::now();
         let tag = format!("waves-{dim}d");
-        let (r, dir) = run_scene_dir(&flume(dim, 0.12), Some(dp), None, &tag);
+        let (r, dir) = run_scene_dir(&flume(dim, 0.12, dp), Some(dp), None, &tag);
         assert!(r.instability.is_none(), "{:?}", r.instability);
         let rep = analyse(&dir).expect("analysis");
         let g = &rep.regular[0];

@@ -158,6 +158,7 @@ pub fn build(scene: &Scene, dp: Option<f64>) -> Result<Built, crate::validate::S
         open: Default::default(),
     };
     let zones = crate::inflow::zones(&scene, &model)?;
+    crate::inflow::check_lattice(&zones, &state.particles, dp)?;
     let open = if zones.is_empty() {
         None
     } else {

@@ -121,9 +121,9 @@ pub fn analyse(run: &Path) -> Result<WaveReport, String> {
             for (name, x) in &gauges {
                 let (sim, _) = zeroed(gauge_series(run, name, 1)?);
                 let t_end = sim.last().map_or(0.0, |p| p.0);
-                // After the ramp and the slow front (which travels at the group speed) have
-                // passed, plus two periods.
-                let t0 = inlet.ramp + (x - inlet.x) / cg + 2.0 * period;
+                // After the ramp and the front (which travels at the group speed) have
+                // passed, plus one period for the front's own spread.
+                let t0 = inlet.ramp + (x - inlet.x) / cg + period;
                 if let Some(st) = zero_crossing(&sim, t0, t_end) {
                     rep.regular.push(GaugeResult {
                         gauge: name.clone(),
@@ -153,7 +153,7 @@ pub fn analyse(run: &Path) -> Result<WaveReport, String> {
             for i in 0..zeroed_all.len() {
                 for j in 0..zeroed_all.len() {
                     let dx = zeroed_all[j].1 - zeroed_all[i].1;
-                    if dx > 0.0 && zeroed_all[j].1 < damp_start {
+                    if dx > 0.0 && zeroed_all[j].1 <= damp_start {
                         let miss = (dx - quarter).abs();
                         if best.is_none_or(|b| miss < b.0) {
                             best = Some((miss, i, j));
@@ -163,10 +163,16 @@ pub fn analyse(run: &Path) -> Result<WaveReport, String> {
             }
             if let Some((_, i, j)) = best {
                 let (a, b) = (&zeroed_all[i], &zeroed_all[j]);
-                let t0 = a.3.max(b.3);
+                // Only once the wave reflected at the start of the damping can be back at the
+                // gauges, and over at least three periods: an earlier window would report the
+                // absence of a reflection that has not arrived yet.
+                let back = inlet.ramp + (2.0 * damp_start.min(1e9) - a.1 - inlet.x) / cg;
+                let t0 = a.3.max(b.3).max(back);
                 let t1 = a.2.last().map_or(0.0, |p| p.0);
-                if let Some(r) = reflection_two_gauge(&a.2, &b.2, b.1 - a.1, k, omega, t0, t1) {
-                    rep.reflection = Some((a.0.clone(), b.0.clone(), r.coefficient));
+                if t1 - t0 >= 3.0 * period {
+                    if let Some(r) = reflection_two_gauge(&a.2, &b.2, b.1 - a.1, k, omega, t0, t1) {
+                        rep.reflection = Some((a.0.clone(), b.0.clone(), r.coefficient));
+                    }
                 }
             }
         }

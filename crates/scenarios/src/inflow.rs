@@ -232,3 +232,30 @@ pub fn grow_domain(scene: &Scene, mut d: sph_core::Aabb, dp: f64, h: f64) -> sph
     }
     d
 }
+
+/// The fluid must reach each plane on the buffer's lattice (its nearest particles dp/2
+/// inside): a gap between fluid and buffer lets the fluid slump into it and, with a
+/// zero-gradient outlet, drain away (measured: 6% of the water in 9 s for a plane 1/4 dp off).
+pub fn check_lattice(zones: &[Zone], p: &sph_core::Particles, dp: f64) -> Result<(), SceneError> {
+    for (zi, z) in zones.iter().enumerate() {
+        let nearest = (0..p.len())
+            .filter(|&i| p.kind[i] == sph_core::Kind::Fluid)
+            .map(|i| z.depth_in(&p.pos[i]))
+            .filter(|d| *d >= 0.0)
+            .fold(f64::INFINITY, f64::min);
+        if nearest.is_finite() && (nearest - 0.5 * dp).abs() > 0.1 * dp {
+            let which = if z.sign > 0.0 { "inlet.x" } else { "outlet.x" };
+            return Err(bad(
+                which,
+                z.at,
+                format!(
+                    "a plane on the fluid's lattice: its nearest fluid particles lie {nearest:.4} m inside, \
+                     not dp/2 = {:.4} m (zone {zi}); move the plane or the fluid block's edge \
+                     by a multiple of dp",
+                    0.5 * dp
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
