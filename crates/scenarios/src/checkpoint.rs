@@ -186,4 +186,32 @@ mod tests {
         assert_eq!(cb, c);
         assert!(decode(b"nonsense").is_err());
     }
+
+    /// The open-boundary state round-trips, and a checkpoint written before it existed (no
+    /// `open` in the header) still reads, with an empty one.
+    #[test]
+    fn open_state_round_trips_and_old_headers_read() {
+        let mut p = Particles::default();
+        p.push([0.0; 3], [0.1, 0.0, 0.0], 1000.0, Kind::Buffer, 9);
+        let mut s = State {
+            particles: p,
+            ..Default::default()
+        };
+        s.open.phase = vec![vec![0.25e-2, 0.5e-2]];
+        s.open.next_id = 12;
+        s.open.balance.created = 3;
+        let bytes = encode(&s, Counters::default());
+        assert_eq!(decode(&bytes).unwrap().0, s);
+        let hl = u64::from_le_bytes(bytes[8..16].try_into().unwrap()) as usize;
+        let mut header: serde_json::Value = serde_json::from_slice(&bytes[16..16 + hl]).unwrap();
+        header.as_object_mut().unwrap().remove("open");
+        let h = serde_json::to_vec(&header).unwrap();
+        let mut old = MAGIC.to_vec();
+        old.extend_from_slice(&(h.len() as u64).to_le_bytes());
+        old.extend_from_slice(&h);
+        old.extend_from_slice(&bytes[16 + hl..]);
+        let back = decode(&old).unwrap().0;
+        assert_eq!(back.open, OpenState::default());
+        assert_eq!(back.particles, s.particles);
+    }
 }
