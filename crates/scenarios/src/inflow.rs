@@ -132,19 +132,25 @@ pub fn wave_model(inlet: &Inlet, g: f64) -> Result<Option<Box<dyn WaveModel>>, S
     }))
 }
 
-/// The mean volume flux per unit width through x of a periodic wave, ∫∫ u dz dt / T from
-/// the bed to the surface (the Stokes drift a closed flume returns), by the midpoint rule.
-pub fn mean_flux(w: &dyn WaveModel, x: f64, period: f64) -> f64 {
-    let (nt, nz) = (200, 200);
+/// The mean volume flux per unit width a periodic wave pushes through an inlet at x (the
+/// Stokes drift a closed flume returns), as the buffer pushes it: the rows of the dp lattice
+/// that lie under the surface, each carrying u dp. The continuous integral would leave the
+/// difference the lattice makes at the surface (a sizeable part of a small drift) to raise or
+/// lower the flume.
+pub fn mean_flux(w: &dyn WaveModel, x: f64, period: f64, dp: f64) -> f64 {
+    let nt = 400;
     let h = w.depth();
+    let rows = ((h + 2.0 * h) / dp).ceil() as usize;
     let mut q = 0.0;
     for i in 0..nt {
         let t = (i as f64 + 0.5) * period / nt as f64;
         let eta = w.elevation(x, 0.0, t);
-        let dz = (h + eta) / nz as f64;
-        for j in 0..nz {
-            let z = -h + (j as f64 + 0.5) * dz;
-            q += w.velocity(x, 0.0, z, t)[0] * dz;
+        for j in 0..rows {
+            let z = -h + (j as f64 + 0.5) * dp;
+            if z >= eta {
+                break;
+            }
+            q += w.velocity(x, 0.0, z, t)[0] * dp;
         }
     }
     q / nt as f64
@@ -169,7 +175,7 @@ pub fn zones(scene: &Scene, model: &Model) -> Result<Vec<Zone>, SceneError> {
             Some(w) => {
                 let current = match (&i.wave, i.return_current) {
                     (WaveSpec::Regular { period, .. }, true) => {
-                        -mean_flux(&*w, i.x, *period) / w.depth()
+                        -mean_flux(&*w, i.x, *period, model.dp) / w.depth()
                     }
                     _ => 0.0,
                 };

@@ -191,3 +191,51 @@ pub fn validate(s: &Scene) -> Result<(), SceneError> {
     }
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use crate::validate::{parse, SceneError};
+
+    fn scene(inlet: &str) -> String {
+        format!(
+            r#"{{"format": 1, "name": "t", "dim": 2, "dp": 0.05, "end_time": 1,
+               "fluid": [{{"box": {{"min": [0, 0, 0], "max": [2, 0, 1]}}}}],
+               "inlet": {inlet}}}"#
+        )
+    }
+
+    /// Bad inlet values are refused with the field, the value and the allowed range.
+    #[test]
+    fn inlet_errors_name_field_value_and_range() {
+        let ok = r#"{"x": 0, "bed": 0, "still_water_level": 1, "z_max": 1.2,
+                     "wave": {"regular": {"height": 0.05, "period": 1.2}}}"#;
+        parse(&scene(ok)).expect("valid inlet");
+        for (bad, field) in [
+            (ok.replace("0.05", "0.5"), "inlet.wave.regular.height"),
+            (ok.replace("1.2}", "-1}"), "inlet.wave.regular.period"),
+            (
+                ok.replace("\"z_max\": 1.2", "\"z_max\": 0.9"),
+                "inlet.z_max",
+            ),
+            (
+                ok.replace("\"x\": 0,", "\"x\": 0, \"layers\": 0,"),
+                "inlet.layers",
+            ),
+        ] {
+            match parse(&scene(&bad)) {
+                Err(SceneError::Range { field: f, .. }) => assert_eq!(f, field, "{bad}"),
+                other => panic!("{bad}: {other:?}"),
+            }
+        }
+        let unknown = ok.replace("\"period\"", "\"periode\"");
+        assert!(matches!(
+            parse(&scene(&unknown)),
+            Err(SceneError::Parse { .. })
+        ));
+        let focus = r#"{"x": 0, "bed": 0, "still_water_level": 1, "z_max": 1.3,
+                        "wave": {"focused": {"case": "T12NB3", "amplitude": 0.1}}}"#;
+        let s = parse(&scene(focus)).expect("parses; the model check is at build");
+        let e = crate::inflow::wave_model(s.inlet.as_ref().unwrap(), 9.81).err();
+        assert!(format!("{e:?}").contains("either `case` alone"), "{e:?}");
+    }
+}
