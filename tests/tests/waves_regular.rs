@@ -38,6 +38,15 @@ fn reduced(height: f64) -> scenarios::scene::Scene {
     s.damping[0].x1 = end;
     s.gauges
         .retain(|g| g.name() != "eta_2L" && g.name() != "eta_damp");
+    // The near gauge 2h clear of the buffer at this dp: the gauge sums fluid only, and a
+    // kernel reaching into the buffer reads the buffer's state, not the surface.
+    for g in &mut s.gauges {
+        if let scenarios::scene::Gauge::Elevation { name, x, .. } = g {
+            if name == "eta_x0" {
+                *x = 0.25;
+            }
+        }
+    }
     s
 }
 

@@ -106,10 +106,12 @@ pub struct Inlet {
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum OutletVelocity {
-    /// The fluid's velocity 2h inside the plane.
-    #[default]
+    /// The fluid's velocity 2h inside the plane: lets a current leave as it comes, but also
+    /// lets the water drain (measured: a regular-wave flume lost 7% of its water in 15 s, the
+    /// crests spilling over a still-level buffer), so it is not the default.
     ZeroGradient,
-    /// Zero.
+    /// Zero: behind a damping zone the outlet only trims the level to the still-water level.
+    #[default]
     Still,
 }
 

@@ -15,7 +15,8 @@ pub struct WaveStats {
     pub height: f64,
     /// Mean period between up-crossings (s), from the first to the last crossing.
     pub period: f64,
-    /// Mean level over the window (m).
+    /// Mean level over the complete waves, first to last up-crossing (m): a window cut
+    /// mid-wave would bias it by up to H/(2π n) for n waves.
     pub mean: f64,
     pub waves: usize,
 }
@@ -46,10 +47,11 @@ pub fn zero_crossing(s: &[(f64, f64)], t0: f64, t1: f64) -> Option<WaveStats> {
         hs.push(hi - lo);
     }
     let n = hs.len();
+    let whole = &w[ups[0].0..ups[n].0];
     Some(WaveStats {
         height: hs.iter().sum::<f64>() / n as f64,
         period: (ups[n].1 - ups[0].1) / n as f64,
-        mean,
+        mean: whole.iter().map(|p| p.1).sum::<f64>() / whole.len() as f64,
         waves: n,
     })
 }
@@ -160,5 +162,6 @@ mod tests {
         let s = zero_crossing(&rec(0.0), 0.0, 30.0).unwrap();
         assert!((s.period - std::f64::consts::TAU / w).abs() < 1e-3, "{s:?}");
         assert!(s.height <= 2.0 * (a_i + a_r) + 1e-9 && s.height >= 2.0 * (a_i - a_r));
+        assert!(s.mean.abs() < 2e-4, "{s:?}");
     }
 }
