@@ -161,7 +161,8 @@ pub fn coupler(built: &Built) -> Result<Option<Coupler>, SceneError> {
         period_fraction: c.period_fraction,
         energy_every: c.energy_every,
         energy_tolerance: c.energy_tolerance,
-        energy_watch: c.energy_watch,
+        // An inlet puts in energy the watch cannot count.
+        energy_watch: c.energy_watch && built.open.is_none(),
     };
     Coupler::new(g.build(), attachments, &built.model, config)
         .map(Some)

@@ -14,6 +14,8 @@ pub struct Built {
     pub n_wall: usize,
     /// The particles of each body (ids after the walls'), in the scene's order.
     pub bodies: Vec<Vec<coupling::BodyParticle>>,
+    /// The inlet and outlet, when the scene has any (already initialised in `state`).
+    pub open: Option<sph_core::OpenBoundaries>,
 }
 
 impl Built {
@@ -79,7 +81,7 @@ pub fn build(scene: &Scene, dp: Option<f64>) -> Result<Built, crate::validate::S
             min: d.min,
             max: d.max,
         },
-        None => default_domain(&g, h, dim),
+        None => crate::inflow::grow_domain(&scene, default_domain(&g, h, dim), dp, h),
     };
     let periodic = scene
         .domain
@@ -169,15 +171,32 @@ pub fn build(scene: &Scene, dp: Option<f64>) -> Result<Built, crate::validate::S
         };
         p.push(*x, [0.0; 3], rho as f32, Kind::Fluid, next_id + i as u32);
     }
-    let state = State {
+    let mut state = State {
         time: 0.0,
         step: 0,
         dt_next: model.dt_initial(),
         particles: p,
         removed_out_of_domain: 0,
         first_removal_time: None,
+        open: Default::default(),
+    };
+    let zones = crate::inflow::zones(&scene, &model)?;
+    crate::inflow::check_lattice(&zones, &state.particles, dp)?;
+    let open = if zones.is_empty() {
+        None
+    } else {
+        let ob = sph_core::OpenBoundaries::new(&model, zones).map_err(|e| {
+            crate::validate::SceneError::Range {
+                field: "inlet/outlet".into(),
+                value: e,
+                allowed: "zones inside the domain (give a larger `domain`)".into(),
+            }
+        })?;
+        ob.init(&model, &mut state);
+        Some(ob)
     };
     Ok(Built {
+        open,
         n_fluid: g.fluid.len(),
         n_wall: g.walls.len(),
         bodies,

@@ -48,6 +48,18 @@ pub const SCENES: &[(&str, &str)] = &[
         "piston-wavemaker-2d",
         include_str!("../../../scenes/piston-wavemaker-2d.json"),
     ),
+    (
+        "waves-regular-2d",
+        include_str!("../../../scenes/waves-regular-2d.json"),
+    ),
+    (
+        "waves-focused-2d",
+        include_str!("../../../scenes/waves-focused-2d.json"),
+    ),
+    (
+        "open-still-3d",
+        include_str!("../../../scenes/open-still-3d.json"),
+    ),
 ];
 
 /// The scene `spindrift run` runs with no argument.

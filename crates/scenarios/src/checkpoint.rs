@@ -3,7 +3,7 @@
 
 use coupling::CouplerState;
 use serde::{Deserialize, Serialize};
-use sph_core::{Kind, Particles, State};
+use sph_core::{Kind, OpenState, Particles, State};
 use std::path::{Path, PathBuf};
 
 const MAGIC: &[u8; 8] = b"SPDRCKP1";
@@ -28,6 +28,9 @@ struct Header {
     /// The body graph and coupling state of a scene with bodies.
     #[serde(default)]
     bodies: Option<CouplerState>,
+    /// Open-boundary phases and balance; absent in checkpoints written before them.
+    #[serde(default)]
+    open: OpenState,
 }
 
 /// What a checkpoint holds: everything a resumed run needs to continue bit for bit.
@@ -49,6 +52,7 @@ pub fn encode(state: &State, counters: Counters, bodies: Option<CouplerState>) -
         n: p.len(),
         counters,
         bodies,
+        open: state.open.clone(),
     })
     .expect("header serialises");
     let mut out = Vec::with_capacity(16 + header.len() + p.len() * 45);
@@ -113,6 +117,7 @@ pub fn decode(bytes: &[u8]) -> Result<Saved, String> {
             0 => Ok(Kind::Fluid),
             1 => Ok(Kind::Wall),
             2 => Ok(Kind::Body),
+            3 => Ok(Kind::Buffer),
             _ => Err(bad("particle kind")),
         })
         .collect::<Result<Vec<_>, _>>()?;
@@ -133,6 +138,7 @@ pub fn decode(bytes: &[u8]) -> Result<Saved, String> {
         },
         removed_out_of_domain: h.removed_out_of_domain,
         first_removal_time: h.first_removal_time,
+        open: h.open,
     };
     Ok(Saved {
         state,
@@ -186,6 +192,7 @@ mod tests {
             particles: p,
             removed_out_of_domain: 3,
             first_removal_time: Some(0.5),
+            open: Default::default(),
         };
         let c = Counters {
             next_gauge: 5,
@@ -197,5 +204,33 @@ mod tests {
         assert_eq!(back.counters, c);
         assert!(back.bodies.is_none());
         assert!(decode(b"nonsense").is_err());
+    }
+
+    /// The open-boundary state round-trips, and a checkpoint written before it existed (no
+    /// `open` in the header) still reads, with an empty one.
+    #[test]
+    fn open_state_round_trips_and_old_headers_read() {
+        let mut p = Particles::default();
+        p.push([0.0; 3], [0.1, 0.0, 0.0], 1000.0, Kind::Buffer, 9);
+        let mut s = State {
+            particles: p,
+            ..Default::default()
+        };
+        s.open.phase = vec![vec![0.25e-2, 0.5e-2]];
+        s.open.next_id = 12;
+        s.open.balance.created = 3;
+        let bytes = encode(&s, Counters::default(), None);
+        assert_eq!(decode(&bytes).unwrap().state, s);
+        let hl = u64::from_le_bytes(bytes[8..16].try_into().unwrap()) as usize;
+        let mut header: serde_json::Value = serde_json::from_slice(&bytes[16..16 + hl]).unwrap();
+        header.as_object_mut().unwrap().remove("open");
+        let h = serde_json::to_vec(&header).unwrap();
+        let mut old = MAGIC.to_vec();
+        old.extend_from_slice(&(h.len() as u64).to_le_bytes());
+        old.extend_from_slice(&h);
+        old.extend_from_slice(&bytes[16 + hl..]);
+        let back = decode(&old).unwrap().state;
+        assert_eq!(back.open, OpenState::default());
+        assert_eq!(back.particles, s.particles);
     }
 }

@@ -55,6 +55,7 @@ pub fn run(built: Built, resume: Option<Saved>, opts: &RunOptions) -> Result<Run
         n_fluid,
         n_wall,
         bodies: _,
+        open,
     } = built;
     let resumed = resume.is_some();
     let saved = resume.unwrap_or(Saved {
@@ -83,11 +84,20 @@ pub fn run(built: Built, resume: Option<Saved>, opts: &RunOptions) -> Result<Run
             serde_json::to_string_pretty(&scene).expect("scene serialises"),
         )?;
     }
+    // Profiles are not time series: they go to their own files at the end.
+    let in_series: Vec<bool> = scene
+        .gauges
+        .iter()
+        .map(|g| !matches!(g, crate::scene::Gauge::Profile { .. }))
+        .collect();
     let specs: Vec<(String, &'static str)> = scene
         .gauges
         .iter()
-        .map(|g| (g.name().to_string(), gauges::header(g)))
+        .zip(&in_series)
+        .filter(|g| *g.1)
+        .map(|(g, _)| (g.name().to_string(), gauges::header(g)))
         .collect();
+    let mut profiles = crate::profiles::Recorder::for_scene(&scene.gauges, model.dp);
     let writer = Writer::start(
         &opts.out,
         &specs,
@@ -130,10 +140,19 @@ pub fn run(built: Built, resume: Option<Saved>, opts: &RunOptions) -> Result<Run
                 });
             }
             scratch.ensure_sorted(state);
-            let rows: Vec<Vec<f64>> = scene
+            let all: Vec<Vec<f64>> = scene
                 .gauges
                 .iter()
                 .map(|g| gauges::sample(g, &model, &scratch.grid, &state.particles))
+                .collect();
+            for r in profiles.iter_mut() {
+                r.sample(state.time, &all, &model, &scratch.grid, &state.particles);
+            }
+            let rows: Vec<Vec<f64>> = all
+                .into_iter()
+                .zip(&in_series)
+                .filter(|r| *r.1)
+                .map(|r| r.0)
                 .collect();
             for (s, r) in series.iter_mut().zip(&rows) {
                 s.1.push((state.time, r.clone()));
@@ -182,7 +201,11 @@ pub fn run(built: Built, resume: Option<Saved>, opts: &RunOptions) -> Result<Run
     while state.time < end - 1e-12 {
         let n = state.particles.len();
         let bodies = coupler.as_mut().map(|c| c as &mut dyn BodyMotion);
-        match step_with(&model, &mut state, &mut scratch, bodies) {
+        let stepped = step_with(&model, &mut state, &mut scratch, bodies);
+        if let (Ok(r), Some(ob)) = (&stepped, &open) {
+            ob.after_step(&model, &mut state, &scratch, r.dt);
+        }
+        match stepped {
             Ok(r) => {
                 steps += 1;
                 particle_steps += n as u128;
@@ -221,6 +244,9 @@ pub fn run(built: Built, resume: Option<Saved>, opts: &RunOptions) -> Result<Run
     }
     progress.finish();
     writer.finish()?;
+    for r in &profiles {
+        r.write(&opts.out)?;
+    }
     let wall = t0.elapsed().as_secs_f64();
     let mut warnings = vec![];
     if state.removed_out_of_domain > 0 {
@@ -251,6 +277,9 @@ pub fn run(built: Built, resume: Option<Saved>, opts: &RunOptions) -> Result<Run
         bytes_per_particle: scratch.bytes_per_particle(state.particles.len()),
         threads: rayon::current_num_threads(),
         removed_out_of_domain: state.removed_out_of_domain,
+        open_boundaries: open
+            .as_ref()
+            .map(|_| crate::summary::OpenBalance::of(&state)),
         warnings,
         error: instability.as_ref().map(|e| e.to_string()),
         bodies: body_series

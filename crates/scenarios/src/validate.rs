@@ -287,7 +287,7 @@ pub fn validate(s: &Scene) -> Result<(), SceneError> {
         o.checkpoint_interval >= 0.0,
         "≥ 0 s (0 = only at the end)",
     )?;
-    Ok(())
+    crate::validate_open::validate(s)
 }
 
 /// Checks one wall (or body shape) under the field name `prefix`.

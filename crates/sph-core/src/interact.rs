@@ -116,7 +116,7 @@ pub struct Packed {
     pub p_r: f32,
     pub inv_rho: f32,
     pub vol: f32,
-    /// The particle's [`Kind`] as a number (0 fluid).
+    /// The particle's [`Kind`] as a number (0 fluid; buffers pack as fluid).
     pub kind: u32,
 }
 
@@ -145,7 +145,11 @@ pub fn pack(model: &Model, p: &Particles, press: &[f32], out: &mut Vec<Packed>) 
                 p_r: press[i] / r,
                 inv_rho: 1.0 / r,
                 vol: mass / r,
-                kind: p.kind[i] as u32,
+                // Open-boundary buffers are fluid to their neighbours (diffusion, viscosity).
+                kind: match p.kind[i] {
+                    Kind::Buffer => FLUID,
+                    k => k as u32,
+                },
             };
         });
 }

@@ -12,12 +12,15 @@ pub enum Kind {
     /// A boundary particle of a rigid body: a wall for the fluid, moved by the caller (the
     /// `coupling` crate) and given the acceleration its fluid neighbours exert on it.
     Body = 2,
+    /// An open-boundary buffer particle: a neighbour of the fluid whose velocity and density
+    /// are imposed each step, never integrated (`open`).
+    Buffer = 3,
 }
 
 impl Kind {
     /// Walls and bodies: the particles mDBC gives a density.
     pub fn is_boundary(self) -> bool {
-        self != Kind::Fluid
+        matches!(self, Kind::Wall | Kind::Body)
     }
 }
 

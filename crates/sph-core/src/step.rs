@@ -196,7 +196,7 @@ pub fn step_with(
                 *r += half * d.drho;
             }
             Kind::Wall | Kind::Body if dbc => *r = (*r + half * d.drho).max(rho0),
-            Kind::Wall | Kind::Body => {}
+            Kind::Wall | Kind::Body | Kind::Buffer => {}
         });
     let fail = |e: BodyFailure| body_instability(model, e, t0 + dt, state.step + 1);
     if let Some(b) = bodies.as_deref_mut() {
@@ -239,7 +239,7 @@ pub fn step_with(
                     *r = rho_new;
                 }
                 Kind::Wall | Kind::Body if dbc => *r = rho_new.max(rho0),
-                Kind::Wall | Kind::Body => {}
+                Kind::Wall | Kind::Body | Kind::Buffer => {}
             }
         });
     debug_assert_eq!(p.len(), n);

@@ -1,0 +1,89 @@
+//! Validation a (reduced for CI): 2-D regular waves, h = 1 m, T = 1.2 s, made at the inlet and
+//! absorbed by a damping zone one wavelength long in front of the outlet.
+//!
+//! Reference: the target wave (second-order Stokes, H and T as imposed at the inlet).
+//! CI is reduced honestly, and says so: dp = 0.05 m (H/dp = 1 for H = 0.05 m, 2.4 for
+//! H = 0.12 m), a flume whose damping zone starts at x = 2.8 m and reaches the outlet one
+//! wavelength later, a one-period ramp and 9 s of simulated time, so the analysis window holds
+//! 4 waves next to the inlet and 2 at x = L, and the wave reflected by the damping zone has
+//! not come back to the gauges yet (no reflection figure in CI).
+//! Tolerances here: period within 1% next to the inlet (the inlet imposes it; over 4 waves the
+//! zero-crossing estimate is good to a few 0.1%); the mean level over whole waves within
+//! `drift` of still water at every gauge: 1 mm (the bound) for H = 0.05 m, 3 mm for
+//! H = 0.12 m, whose two waves at x = L still include the set-down of the wave front (the
+//! mass the front's Stokes drift has carried ahead, a drift flux 6 times the small wave's;
+//! measured −2.6 mm) — the steady-state 1 mm bound is checked by the full run; and the
+//! height at x = L within 15%, far looser than the 5%, because at one or two
+//! particles per wave height SPH dissipates the wave (measured at this dp: −5% at x = 0.25 m and −9.5% at x = L for
+//! H = 0.05 m, −6% and −11% for H = 0.12 m; docs/waves.md). The tolerances (5% at L
+//! and 2L, reflection below 10%, 10 periods) belong to the full-resolution scene
+//! `waves-regular-2d` (dp = 0.025 m, 17 s), run by `spindrift run waves-regular-2d` and
+//! `spindrift compare waves DIR`, whose numbers docs/waves.md reports.
+
+use scenarios::compare_waves::analyse;
+use spindrift_tests::*;
+
+fn reduced(height: f64) -> scenarios::scene::Scene {
+    let mut s = builtin("waves-regular-2d");
+    // On the dp = 0.05 m lattice: the fluid must reach the outlet plane exactly.
+    let end = 5.05;
+    s.end_time = 9.0;
+    let inlet = s.inlet.as_mut().unwrap();
+    inlet.ramp = 1.2;
+    if let scenarios::scene_open::WaveSpec::Regular { height: h, .. } = &mut inlet.wave {
+        *h = height;
+    }
+    s.outlet.as_mut().unwrap().x = end;
+    let scenarios::scene::FluidBlock::Box { max, .. } = &mut s.fluid[0];
+    max[0] = end;
+    s.damping[0].x0 = 2.8;
+    s.damping[0].x1 = end;
+    s.gauges
+        .retain(|g| g.name() != "eta_2L" && g.name() != "eta_damp");
+    // The near gauge 2h clear of the buffer at this dp: the gauge sums fluid only, and a
+    // kernel reaching into the buffer reads the buffer's state, not the surface.
+    for g in &mut s.gauges {
+        if let scenarios::scene::Gauge::Elevation { name, x, .. } = g {
+            if name == "eta_x0" {
+                *x = 0.25;
+            }
+        }
+    }
+    s
+}
+
+fn check(height: f64, tol: f64, drift: f64, tag: &str) {
+    let t = std::time::Instant::now();
+    let (r, dir) = run_scene_dir(&reduced(height), Some(0.05), None, tag);
+    assert!(r.instability.is_none(), "{:?}", r.instability);
+    let rep = analyse(&dir).expect("analysis");
+    print!("{}", scenarios::compare_waves::markdown(&rep));
+    println!("wall time {:.1} s", t.elapsed().as_secs_f64());
+    let find = |name: &str| {
+        rep.regular
+            .iter()
+            .find(|g| g.gauge == name)
+            .unwrap_or_else(|| panic!("{name} analysed"))
+    };
+    let near = find("eta_x0");
+    assert!(near.waves >= 3, "{near:?}");
+    assert!(near.period_error.abs() < 0.01, "{near:?}");
+    let at_l = find("eta_1L");
+    assert!(at_l.waves >= 2, "{at_l:?}");
+    assert!(at_l.height_error.abs() < tol, "{at_l:?}");
+    for g in &rep.regular {
+        assert!(g.mean_drift.abs() < drift, "{g:?}");
+    }
+    let b = r.summary.open_boundaries.expect("balance");
+    assert_eq!(b.closure_error, 0.0, "{b:?}");
+}
+
+#[test]
+fn regular_wave_h005_height_period_and_level() {
+    check(0.05, 0.15, 1e-3, "regular-h005");
+}
+
+#[test]
+fn regular_wave_h012_height_period_and_level() {
+    check(0.12, 0.15, 3e-3, "regular-h012");
+}
