@@ -60,6 +60,14 @@ pub const SCENES: &[(&str, &str)] = &[
         "open-still-3d",
         include_str!("../../../scenes/open-still-3d.json"),
     ),
+    (
+        "paper-t14br2-fixed-3d",
+        include_str!("../../../scenes/paper-t14br2-fixed-3d.json"),
+    ),
+    (
+        "paper-t14br2-hinged-3d",
+        include_str!("../../../scenes/paper-t14br2-hinged-3d.json"),
+    ),
 ];
 
 /// The scene `spindrift run` runs with no argument.
@@ -86,6 +94,19 @@ mod tests {
     fn every_builtin_scene_is_valid() {
         for (name, text) in super::SCENES {
             crate::validate::parse(text).unwrap_or_else(|e| panic!("{name}: {e}"));
+        }
+    }
+
+    #[test]
+    fn every_builtin_scene_builds() {
+        for (name, _) in super::SCENES {
+            let s = super::resolve(name).unwrap_or_else(|e| panic!("{name}: {e}"));
+            // The paper cases are resolved coarser: building them at their own dp only
+            // generates more particles of the same geometry.
+            let dp = name.starts_with("paper-").then_some(0.04);
+            let b = crate::build::build(&s, dp).unwrap_or_else(|e| panic!("{name}: {e}"));
+            assert!(b.n_fluid > 0, "{name}");
+            assert_eq!(b.bodies.len(), s.bodies.len(), "{name}");
         }
     }
 }
