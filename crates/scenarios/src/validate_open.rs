@@ -2,19 +2,7 @@
 
 use crate::scene::{Gauge, Scene};
 use crate::scene_open::WaveSpec;
-use crate::validate::SceneError;
-
-fn range(field: &str, value: f64, ok: bool, allowed: &str) -> Result<(), SceneError> {
-    if ok && value.is_finite() {
-        Ok(())
-    } else {
-        Err(SceneError::Range {
-            field: field.into(),
-            value: format!("{value}"),
-            allowed: allowed.into(),
-        })
-    }
-}
+use crate::validate::{range, SceneError};
 
 /// The checks shared by inlets and outlets: position, layers and vertical range.
 fn plane(
@@ -26,22 +14,22 @@ fn plane(
     swl: f64,
     z_max: f64,
 ) -> Result<(), SceneError> {
-    range(&format!("{f}.x"), x, true, "a finite position (m)")?;
+    range(format!("{f}.x"), x, true, "a finite position (m)")?;
     range(
-        &format!("{f}.layers"),
+        format!("{f}.layers"),
         layers as f64,
         (1..=64).contains(&layers),
         "1 to 64 layers (8 is the paper's; at least 2h/dp gives the fluid full support)",
     )?;
-    range(&format!("{f}.bed"), bed, true, "a finite height (m)")?;
+    range(format!("{f}.bed"), bed, true, "a finite height (m)")?;
     range(
-        &format!("{f}.still_water_level"),
+        format!("{f}.still_water_level"),
         swl,
         swl > bed + s.dp,
         &format!("above bed + dp = {} m", bed + s.dp),
     )?;
     range(
-        &format!("{f}.z_max"),
+        format!("{f}.z_max"),
         z_max,
         z_max >= swl,
         &format!("at or above still_water_level = {swl} m"),
@@ -146,14 +134,14 @@ pub fn validate(s: &Scene) -> Result<(), SceneError> {
         } = g
         {
             range(
-                &format!("gauges[{gi}].profile.z_max"),
+                format!("gauges[{gi}].profile.z_max"),
                 *z_max,
                 z_max > z_min,
                 &format!("above z_min = {z_min} m"),
             )?;
             if let Some(d) = dz {
                 range(
-                    &format!("gauges[{gi}].profile.dz"),
+                    format!("gauges[{gi}].profile.dz"),
                     *d,
                     *d > 0.0 && *d <= z_max - z_min,
                     "0 < dz ≤ z_max − z_min (m)",
@@ -161,7 +149,7 @@ pub fn validate(s: &Scene) -> Result<(), SceneError> {
             }
             for (k, t) in times.iter().enumerate() {
                 range(
-                    &format!("gauges[{gi}].profile.times[{k}]"),
+                    format!("gauges[{gi}].profile.times[{k}]"),
                     *t,
                     *t >= 0.0 && *t <= s.end_time,
                     "0 ≤ t ≤ end_time (s)",
