@@ -4,8 +4,8 @@ use crate::attach::{Attachment, Table};
 use crate::energy::{fluid_energy, EnergyWatch};
 use crate::error::CouplingError;
 use crate::record::BodyRecord;
-use mbd::math::{DQuat, DVec3};
-use mbd::{BodyGraph, BodyId, ElementId, Snapshot, Support, Wrench};
+use mbd::math::DVec3;
+use mbd::{BodyGraph, BodyId, BodyState, ElementId, Snapshot, Support, Wrench};
 use serde::{Deserialize, Serialize};
 use sph_core::interact::Deriv;
 use sph_core::{BodyFailure, BodyMotion, Model, Particles, Stage};
@@ -57,6 +57,9 @@ pub struct Coupler {
     start: Option<Snapshot>,
     loads: Vec<Wrench>,
     coms: Vec<DVec3>,
+    /// Each body's state, refreshed before its particles and ghosts are placed (kept so the
+    /// step loop does not allocate).
+    states: Vec<BodyState>,
     /// The corrector loads of the last accepted step.
     last: Vec<Wrench>,
     work_pending: f64,
@@ -140,11 +143,13 @@ impl Coupler {
             start: None,
             loads: vec![Wrench::ZERO; n],
             coms: vec![DVec3::ZERO; n],
+            states: Vec::with_capacity(n),
             last: vec![Wrench::ZERO; n],
             work_pending: 0.0,
             dt_limit,
             watch: EnergyWatch::new(config.energy_every, tolerance, watched),
         };
+        c.refresh_states();
         c.turn_ghosts();
         Ok(c)
     }
@@ -169,6 +174,7 @@ impl Coupler {
     /// deflected; after a restore from a checkpoint).
     pub fn place(&mut self, p: &mut Particles) {
         let all: Vec<u32> = (0..p.len() as u32).collect();
+        self.refresh_states();
         self.move_particles(p, &all);
         self.turn_ghosts();
     }
@@ -215,6 +221,7 @@ impl Coupler {
         self.graph.restore(&s.graph)?;
         self.last.clone_from(&s.last);
         self.watch = s.watch.clone();
+        self.refresh_states();
         self.turn_ghosts();
         Ok(())
     }
@@ -235,13 +242,16 @@ impl Coupler {
         }
     }
 
-    /// Moves the body particles among `idx` to their bodies' current poses.
+    fn refresh_states(&mut self) {
+        self.states.clear();
+        let g = &self.graph;
+        self.states
+            .extend(self.bodies.iter().map(|&b| g.body_state(b)));
+    }
+
+    /// Moves the body particles among `idx` to their bodies' poses in `states`.
     fn move_particles(&self, p: &mut Particles, idx: &[u32]) {
-        let states: Vec<_> = self
-            .bodies
-            .iter()
-            .map(|&b| self.graph.body_state(b))
-            .collect();
+        let states = &self.states;
         for &i in idx {
             let i = i as usize;
             let Some(slot) = self.table.get(p.id[i]) else {
@@ -257,21 +267,18 @@ impl Coupler {
     }
 
     /// Mirror vectors of every body particle at its body's current rotation.
+    /// Mirror vectors of every body particle at its body's rotation in `states`.
     fn turn_ghosts(&mut self) {
-        let rot: Vec<DQuat> = self
-            .bodies
-            .iter()
-            .map(|&b| self.graph.body_state(b).rotation)
-            .collect();
-        let lo = self.table.lo as usize;
-        for (k, slot) in self.table.slots.iter().enumerate() {
+        let (states, table, ghosts) = (&self.states, &self.table, &mut self.ghosts);
+        let lo = table.lo as usize;
+        for (k, slot) in table.slots.iter().enumerate() {
             let Some(slot) = slot else { continue };
             let g = slot.ghost;
             if g == [0.0; 3] {
                 continue;
             }
-            let w = rot[slot.body as usize] * DVec3::new(g[0], g[1], g[2]);
-            self.ghosts[lo + k] = [w.x as f32, w.y as f32, w.z as f32];
+            let w = states[slot.body as usize].rotation * DVec3::new(g[0], g[1], g[2]);
+            ghosts[lo + k] = [w.x as f32, w.y as f32, w.z as f32];
         }
     }
 
@@ -351,6 +358,7 @@ impl BodyMotion for Coupler {
                 }
             }
         }
+        self.refresh_states();
         self.move_particles(p, body_idx);
         self.turn_ghosts();
         Ok(())
@@ -390,6 +398,7 @@ impl BodyMotion for Coupler {
             let _ = self.graph.restore(&s);
         }
         self.work_pending = 0.0;
+        self.refresh_states();
         self.turn_ghosts();
     }
 }
