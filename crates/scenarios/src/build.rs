@@ -128,11 +128,13 @@ pub fn build(scene: &Scene, dp: Option<f64>) -> Result<Built, crate::validate::S
     for k in 0..2 {
         if periodic[k] {
             let ext = domain.max[k] - domain.min[k];
-            if ext < 3.0 * 2.0 * h {
+            // Two kernel supports: then at most one periodic image of a neighbour lies
+            // within reach, which the neighbour search relies on.
+            if ext < 2.0 * 2.0 * h {
                 return Err(crate::validate::SceneError::Range {
                     field: format!("domain.max[{k}]"),
                     value: format!("{}", domain.max[k]),
-                    allowed: format!("a periodic length of at least 6h = {:.4} m", 6.0 * h),
+                    allowed: format!("a periodic length of at least 4h = {:.4} m", 4.0 * h),
                 });
             }
         }

@@ -61,6 +61,10 @@ pub const SCENES: &[(&str, &str)] = &[
         include_str!("../../../scenes/open-still-3d.json"),
     ),
     (
+        "cylinder-t14br2-quick-3d",
+        include_str!("../../../scenes/cylinder-t14br2-quick-3d.json"),
+    ),
+    (
         "paper-t14br2-fixed-3d",
         include_str!("../../../scenes/paper-t14br2-fixed-3d.json"),
     ),
@@ -71,7 +75,7 @@ pub const SCENES: &[(&str, &str)] = &[
 ];
 
 /// The scene `spindrift run` runs with no argument.
-pub const DEFAULT: &str = "dambreak-2d";
+pub const DEFAULT: &str = "cylinder-t14br2-quick-3d";
 
 pub fn get(name: &str) -> Option<&'static str> {
     SCENES.iter().find(|s| s.0 == name).map(|s| s.1)

@@ -82,6 +82,39 @@ enum Cmd {
 
 #[derive(Subcommand)]
 enum StudyCmd {
+    /// The paper's cases on the fixed and the hinged cylinder: peak force, crest, spectra and
+    /// the hinge response against MacCamy–Fuchs, as a table and the paper's figures.
+    Cylinder {
+        /// Particle spacing (m; the periodic 0.5 m width allows up to 0.06).
+        #[arg(long)]
+        dp: Option<f64>,
+        /// Cases of Table 1, comma separated, or all.
+        #[arg(long, value_delimiter = ',')]
+        cases: Vec<String>,
+        /// fixed, hinged or both.
+        #[arg(long, default_value = "both")]
+        model: String,
+        /// Inlet position (m; the paper: -3). Closer is cheaper.
+        #[arg(long, default_value_t = -3.0, allow_negative_numbers = true)]
+        inlet: f64,
+        /// Outlet position (m; the paper: 3); the damping zone runs from 0 to here.
+        #[arg(long, default_value_t = 3.0)]
+        outlet: f64,
+        /// Simulated time before the linear focus (s; default from the inlet distance).
+        #[arg(long)]
+        lead: Option<f64>,
+        /// Simulated time after the focus (s).
+        #[arg(long, default_value_t = 1.5)]
+        after: f64,
+        /// Speed of sound as a multiple of sqrt(g h) (the scenes: 20).
+        #[arg(long)]
+        coefsound: Option<f64>,
+        /// Study directory (default: runs/cylinder-study).
+        #[arg(long)]
+        out: Option<PathBuf>,
+        #[arg(long)]
+        threads: Option<usize>,
+    },
     /// One scene at several particle spacings: runtime, particles, peak body force and gauge
     /// maxima, each against the finest run, with a plot of accuracy against runtime.
     Resolution {
@@ -228,6 +261,46 @@ fn main() -> ExitCode {
             match scenarios::study::resolution::study(&scene, &dp, until, &out) {
                 Ok(_) => {
                     println!("wrote {}", out.join("resolution.md").display());
+                    ExitCode::SUCCESS
+                }
+                Err(e) => fail(1, &e),
+            }
+        }
+        Cmd::Study {
+            what:
+                StudyCmd::Cylinder {
+                    dp,
+                    cases,
+                    model,
+                    inlet,
+                    outlet,
+                    lead,
+                    after,
+                    coefsound,
+                    out,
+                    threads: t,
+                },
+        } => {
+            threads(t);
+            use scenarios::study::{cylinder, flume::Flume};
+            let (cases, models) = match cylinder::parse_cases(&cases)
+                .and_then(|c| Ok((c, cylinder::parse_models(&model)?)))
+            {
+                Ok(v) => v,
+                Err(e) => return fail(2, &e),
+            };
+            let mut base = Flume::paper(cases[0], models[0]);
+            base.inlet_x = inlet;
+            base.outlet_x = outlet;
+            base.lead = lead.unwrap_or_else(|| Flume::default_lead(inlet));
+            base.after = after;
+            base.coefsound = coefsound;
+            base.dp = dp;
+            let out = out.unwrap_or_else(|| PathBuf::from("runs/cylinder-study"));
+            match cylinder::study(&base, &cases, &models, &out) {
+                Ok(rows) => {
+                    print!("{}", scenarios::study::cylinder_report::markdown(&rows));
+                    println!("wrote {}", out.join("cylinder.md").display());
                     ExitCode::SUCCESS
                 }
                 Err(e) => fail(1, &e),

@@ -249,6 +249,11 @@ pub fn run(built: Built, resume: Option<Saved>, opts: &RunOptions) -> Result<Run
     }
     let wall = t0.elapsed().as_secs_f64();
     let mut warnings = vec![];
+    for (name, rec) in &body_series {
+        if let Err(e) = crate::body_plot::write(&opts.out, name, rec) {
+            warnings.push(format!("no force plot: {e}"));
+        }
+    }
     if state.removed_out_of_domain > 0 {
         warnings.push(format!(
             "{} particles left the domain and were removed (first at t = {:.4} s)",

@@ -16,9 +16,9 @@ const OUT: u32 = u32::MAX;
 /// Cells searched on each side of a particle's own cell.
 pub const REACH: i32 = 2;
 
-/// At most this many index ranges per cell: (2·REACH + 1)² rows, each split in two where a
-/// periodic x side cuts it.
-pub const MAX_RANGES: usize = 2 * ((2 * REACH + 1) * (2 * REACH + 1)) as usize;
+/// At most this many index ranges per cell: (2·REACH + 1)² rows, each split in up to three
+/// where a periodic x axis is narrower than the search window and both sides cut it.
+pub const MAX_RANGES: usize = 3 * ((2 * REACH + 1) * (2 * REACH + 1)) as usize;
 
 #[derive(Clone, Debug, Default)]
 pub struct Grid {
@@ -244,6 +244,10 @@ impl Grid {
             for dy in dy0..=dy1 {
                 let mut y = c[1] + dy;
                 let mut shift = [0.0f64; 3];
+                // A periodic axis narrower than the search window (fewer than 2·REACH + 1
+                // cells, at least 4h long) visits a cell twice, each time with its own shift;
+                // at most one of the two images lies within the support 2h, so the distance
+                // test keeps exactly the true pairs.
                 if y < 0 || y >= ny {
                     if !self.periodic[1] {
                         continue;
@@ -354,11 +358,21 @@ mod tests {
     }
 
     /// The cell-range search finds exactly the pairs a brute-force search finds, with and
-    /// without periodic sides (reference: the O(N²) definition).
+    /// without periodic sides, including periodic axes only 4.4h and 4.2h long, narrower than
+    /// the five-cell search window (reference: the O(N²) definition).
     #[test]
     fn matches_brute_force() {
-        for periodic in [[false, false], [true, true], [false, true]] {
-            let m = model(Dim::Three, periodic);
+        let wide = [1.0, 0.7, 0.5];
+        let narrow = [0.21, 0.22, 0.5];
+        for (periodic, max) in [
+            ([false, false], wide),
+            ([true, true], wide),
+            ([false, true], wide),
+            ([true, true], narrow),
+            ([false, true], narrow),
+        ] {
+            let mut m = model(Dim::Three, periodic);
+            m.domain.max = max;
             let mut p = Particles::default();
             let mut seed = 12345u64;
             let mut rnd = || {
@@ -368,10 +382,16 @@ mod tests {
                 (seed >> 11) as f64 / (1u64 << 53) as f64
             };
             for i in 0..600 {
-                let x = [rnd() * 1.0, rnd() * 0.7, rnd() * 0.5];
+                let x = [rnd() * max[0], rnd() * max[1], rnd() * max[2]];
                 p.push(x, [0.0; 3], 1000.0, Kind::Fluid, i);
             }
-            p.push([0.5, 0.1, 2.0], [0.0; 3], 1000.0, Kind::Fluid, 9999);
+            p.push(
+                [0.5 * max[0], 0.1, 2.0],
+                [0.0; 3],
+                1000.0,
+                Kind::Fluid,
+                9999,
+            );
             let mut g = Grid::new(&m);
             assert_eq!(g.sort(&mut p), 1);
             let r2max = 4.0 * m.h * m.h;

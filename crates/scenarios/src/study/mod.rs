@@ -1,5 +1,9 @@
 //! Studies: several runs of a scene and what they say together (resolution against cost;
-//! force spectra).
+//! the paper's cylinder cases; force spectra).
 
+pub mod cylinder;
+pub mod cylinder_report;
+pub mod flume;
+pub mod reference;
 pub mod resolution;
 pub mod spectrum;

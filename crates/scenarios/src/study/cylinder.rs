@@ -1,0 +1,226 @@
+//! `spindrift study cylinder`: the paper's cases (Table 1) on the fixed and the hinged cylinder,
+//! each run analysed from its files: peak Fx, crest, Fx spectrum, hinge angle and reaction,
+//! against the analytic references. A run whose directory already holds a finished run of
+//! the same scene is read, not rerun; an interrupted one resumes from its last checkpoint.
+
+use super::flume::{CylinderModel, Flume};
+use super::reference::{reference, Reference};
+use super::spectrum::{amplitude_spectrum, Spectrum};
+use crate::build::build;
+use crate::runner::{run, RunOptions};
+use crate::summary::Summary;
+use std::path::{Path, PathBuf};
+use waves::PaperCase;
+
+/// Hinged-cylinder response is read above this frequency, clear of the wave band (< 2 ω_p).
+pub const RESPONSE_BAND: (f64, f64) = (3.0, 20.0);
+
+/// One analysed run.
+#[derive(Clone, Debug)]
+pub struct CaseResult {
+    pub flume: Flume,
+    pub dir: PathBuf,
+    pub summary: Summary,
+    /// Positive peak Fx (N) and its time from the linear focus (s).
+    pub fx_peak: (f64, f64),
+    /// Highest elevation at the focal gauge (m above still water) and its time (s).
+    pub crest: (f64, f64),
+    /// Largest |hinge angle| (rad) and |hinge reaction| (N), hinged model only.
+    pub angle_max: Option<f64>,
+    pub reaction_max: Option<f64>,
+    /// Fx(t), t from the focus.
+    pub fx: Vec<(f64, f64)>,
+    pub eta: Vec<(f64, f64)>,
+    pub spectrum: Option<Spectrum>,
+    /// Highest Fx spectrum peak in [`RESPONSE_BAND`]: (Hz, N).
+    pub response_peak: Option<(f64, f64)>,
+    pub reference: Reference,
+}
+
+/// Runs (or reads) one flume under `out/<case>-<model>/`.
+pub fn run_case(flume: &Flume, out: &Path, progress: bool) -> Result<CaseResult, String> {
+    let scene = flume.scene().map_err(|e| e.to_string())?;
+    let dir = out.join(flume.run_name());
+    let same_scene = crate::validate::load(&dir.join("scene.json"))
+        .map(|s| s == scene)
+        .unwrap_or(false);
+    let finished = same_scene && dir.join("summary.json").is_file();
+    if !finished {
+        let built = build(&scene, None).map_err(|e| e.to_string())?;
+        let resume = if same_scene {
+            crate::checkpoint::latest(&dir)
+                .and_then(|p| std::fs::read(p).ok())
+                .and_then(|b| crate::checkpoint::decode(&b).ok())
+        } else {
+            None
+        };
+        eprintln!(
+            "study: {} (dp = {} m, {} particles{})",
+            scene.name,
+            built.model.dp,
+            built.state.particles.len(),
+            if resume.is_some() { ", resumed" } else { "" }
+        );
+        let opts = RunOptions {
+            out: dir.clone(),
+            until: None,
+            vtk: false,
+            progress,
+        };
+        run(built, resume, &opts).map_err(|e| e.to_string())?;
+    } else {
+        eprintln!("study: {} already ran in {}", scene.name, dir.display());
+    }
+    analyse(flume, &dir)
+}
+
+/// Reads a finished run directory.
+pub fn analyse(flume: &Flume, dir: &Path) -> Result<CaseResult, String> {
+    let text = std::fs::read_to_string(dir.join("summary.json"))
+        .map_err(|e| format!("{}: {e}", dir.join("summary.json").display()))?;
+    let summary: Summary = serde_json::from_str(&text).map_err(|e| format!("summary.json: {e}"))?;
+    let body = read_csv(&dir.join("bodies/cylinder.csv"))?;
+    let eta_rows = read_csv(&dir.join("gauges/eta_focus.csv"))?;
+    let t = |row: &Vec<f64>| row[0] - flume.lead;
+    // bodies CSV columns: time 0, angle 8, fx 15, reaction force 21–23.
+    let fx: Vec<(f64, f64)> = body.iter().map(|r| (t(r), r[15])).collect();
+    let eta: Vec<(f64, f64)> = eta_rows
+        .iter()
+        .filter(|r| r[1].is_finite())
+        .map(|r| (t(r), r[1] - 1.0))
+        .collect();
+    let max_by = |s: &[(f64, f64)]| {
+        s.iter()
+            .copied()
+            .fold((f64::NEG_INFINITY, f64::NAN), |a, b| {
+                if b.1 > a.0 {
+                    (b.1, b.0)
+                } else {
+                    a
+                }
+            })
+    };
+    let hinged = flume.model == CylinderModel::Hinged;
+    let fold = |f: &dyn Fn(&Vec<f64>) -> f64| body.iter().map(f).fold(0.0f64, f64::max);
+    let angle_max = hinged.then(|| fold(&|r| r[8].abs()));
+    let reaction_max =
+        hinged.then(|| fold(&|r| (r[21] * r[21] + r[22] * r[22] + r[23] * r[23]).sqrt()));
+    // The spectrum covers the group's passage: from 3 s before the focus to the end.
+    let window: Vec<(f64, f64)> = fx.iter().copied().filter(|p| p.0 >= -3.0).collect();
+    let dt = window
+        .windows(2)
+        .map(|w| w[1].0 - w[0].0)
+        .fold(f64::INFINITY, f64::min);
+    let spectrum = amplitude_spectrum(&window, dt);
+    let response_peak = spectrum
+        .as_ref()
+        .and_then(|s| s.peak(RESPONSE_BAND.0, RESPONSE_BAND.1));
+    let (t0, t1) = (
+        fx.first().map_or(-1.0, |p| p.0.max(-3.0)),
+        fx.last().map_or(1.0, |p| p.0),
+    );
+    Ok(CaseResult {
+        flume: flume.clone(),
+        dir: dir.to_path_buf(),
+        summary,
+        fx_peak: max_by(&fx),
+        crest: max_by(&eta),
+        angle_max,
+        reaction_max,
+        fx,
+        eta,
+        spectrum,
+        response_peak,
+        reference: reference(flume.case, t0, t1),
+    })
+}
+
+fn read_csv(path: &Path) -> Result<Vec<Vec<f64>>, String> {
+    let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    text.lines()
+        .skip(1)
+        .filter(|l| !l.trim().is_empty())
+        .map(|l| {
+            l.split(',')
+                .map(|v| v.trim().parse::<f64>().or(Ok(f64::NAN)))
+                .collect::<Result<Vec<f64>, String>>()
+        })
+        .collect()
+}
+
+/// Runs every case × model on flumes made from `base` (its case and model are replaced), and
+/// writes the table and plots into `out`.
+pub fn study(
+    base: &Flume,
+    cases: &[PaperCase],
+    models: &[CylinderModel],
+    out: &Path,
+) -> Result<Vec<CaseResult>, String> {
+    std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
+    // Every scene is checked before the first run starts, so a bad knob costs nothing.
+    let flumes: Vec<Flume> = cases
+        .iter()
+        .flat_map(|&case| {
+            models.iter().map(move |&model| Flume {
+                case,
+                model,
+                ..base.clone()
+            })
+        })
+        .collect();
+    for f in &flumes {
+        f.scene().map_err(|e| e.to_string())?;
+    }
+    let mut rows = vec![];
+    for f in &flumes {
+        rows.push(run_case(f, out, true)?);
+        // The table grows as runs finish, so an interrupted study still reports.
+        super::cylinder_report::write(&rows, out)?;
+    }
+    Ok(rows)
+}
+
+/// Case names from the command line ("all" or a comma list), in Table 1 order.
+pub fn parse_cases(list: &[String]) -> Result<Vec<PaperCase>, String> {
+    if list.is_empty() || list.iter().any(|c| c.eq_ignore_ascii_case("all")) {
+        return Ok(PaperCase::ALL.to_vec());
+    }
+    list.iter()
+        .map(|c| {
+            PaperCase::from_name(c).ok_or_else(|| {
+                format!(
+                    "--cases: `{c}` is not a case of Table 1; allowed: all, {}",
+                    PaperCase::ALL.map(|c| c.name()).join(", ")
+                )
+            })
+        })
+        .collect()
+}
+
+/// "fixed", "hinged" or "both".
+pub fn parse_models(m: &str) -> Result<Vec<CylinderModel>, String> {
+    match m {
+        "fixed" => Ok(vec![CylinderModel::Fixed]),
+        "hinged" => Ok(vec![CylinderModel::Hinged]),
+        "both" => Ok(vec![CylinderModel::Fixed, CylinderModel::Hinged]),
+        _ => Err(format!("--model: `{m}`; allowed: fixed, hinged, both")),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn case_and_model_lists() {
+        assert_eq!(parse_cases(&[]).unwrap().len(), 6);
+        assert_eq!(
+            parse_cases(&["t14br2".into()]).unwrap(),
+            vec![PaperCase::T14BR2]
+        );
+        let e = parse_cases(&["T15".into()]).unwrap_err();
+        assert!(e.contains("T15") && e.contains("T12NB3"), "{e}");
+        assert_eq!(parse_models("both").unwrap().len(), 2);
+        assert!(parse_models("free").unwrap_err().contains("free"));
+    }
+}
