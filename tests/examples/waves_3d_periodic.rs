@@ -3,8 +3,8 @@
 //! 2-D at the same dp. Reference: the 2-D run (a long-crested wave in a periodic flume is
 //! two-dimensional, so any difference is the 3-D implementation's: periodic neighbours, the
 //! buffer lattice across the width, mDBC in 3-D). Tolerance: wave height at x = L within 3% of
-//! the 2-D height. dp = 0.04 m resolves the wave with 3 particles per height (the 0.5 m period allows
-//! up to dp = 0.06 m, 4h ≤ 0.5 m); the 3-D run holds about 50,000 particles for 9 s of
+//! the 2-D height. dp = 0.05 m: 10 layers across the 0.5 m period (a spacing must divide the period, and
+//! 4h ≤ 0.5 m allows up to 0.0556 m); the 3-D run holds about 30,000 particles for 9 s of
 //! simulated time (hours on two cores).
 //!
 //! cargo run --release -p spindrift-tests --example waves_3d_periodic [DP]
@@ -60,7 +60,7 @@ fn flume(dim: u32, height: f64, dp: f64) -> scenarios::scene::Scene {
 fn main() {
     let dp: f64 = std::env::args()
         .nth(1)
-        .map_or(0.04, |a| a.parse().expect("DP is a number"));
+        .map_or(0.05, |a| a.parse().expect("DP is a number"));
     let mut heights = vec![];
     for dim in [2, 3] {
         let t = std::time::Instant::now();

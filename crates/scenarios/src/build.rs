@@ -128,6 +128,24 @@ pub fn build(scene: &Scene, dp: Option<f64>) -> Result<Built, crate::validate::S
     for k in 0..2 {
         if periodic[k] {
             let ext = domain.max[k] - domain.min[k];
+            // The particle lattice must close across the seam: a length that is not a whole
+            // number of spacings leaves a wider gap there, and a coarse bed leaks through it.
+            let layers = ext / dp;
+            if (layers - layers.round()).abs() > 1e-4 * layers.max(1.0) {
+                let n = layers.floor().max(1.0);
+                return Err(crate::validate::SceneError::Range {
+                    field: "dp".into(),
+                    value: format!("{dp}"),
+                    allowed: format!(
+                        "a spacing that divides the periodic length {ext} m along {} into whole layers, e.g. {:.6} ({} layers) or {:.6} ({})",
+                        ["x", "y"][k],
+                        ext / (n + 1.0),
+                        n + 1.0,
+                        ext / n,
+                        n
+                    ),
+                });
+            }
             // Two kernel supports: then at most one periodic image of a neighbour lies
             // within reach, which the neighbour search relies on.
             if ext < 2.0 * 2.0 * h {

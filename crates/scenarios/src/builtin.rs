@@ -107,7 +107,7 @@ mod tests {
             let s = super::resolve(name).unwrap_or_else(|e| panic!("{name}: {e}"));
             // The paper cases are resolved coarser: building them at their own dp only
             // generates more particles of the same geometry.
-            let dp = name.starts_with("paper-").then_some(0.04);
+            let dp = name.starts_with("paper-").then_some(0.05);
             let b = crate::build::build(&s, dp).unwrap_or_else(|e| panic!("{name}: {e}"));
             assert!(b.n_fluid > 0, "{name}");
             assert_eq!(b.bodies.len(), s.bodies.len(), "{name}");

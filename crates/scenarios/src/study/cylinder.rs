@@ -15,14 +15,21 @@ use waves::PaperCase;
 /// Hinged-cylinder response is read above this frequency, clear of the wave band (< 2 ω_p).
 pub const RESPONSE_BAND: (f64, f64) = (3.0, 20.0);
 
+/// Width of the centred moving average the peak force is read from (s). The weakly
+/// compressible fluid rings acoustically on a coarse body (spikes one sample wide); 25 ms
+/// removes them and passes a 7 Hz hinge response at 95% and the wave load unchanged.
+pub const SMOOTHING: f64 = 0.025;
+
 /// One analysed run.
 #[derive(Clone, Debug)]
 pub struct CaseResult {
     pub flume: Flume,
     pub dir: PathBuf,
     pub summary: Summary,
-    /// Positive peak Fx (N) and its time from the linear focus (s).
+    /// Positive peak of Fx smoothed over [`SMOOTHING`] (N) and its time from the focus (s).
     pub fx_peak: (f64, f64),
+    /// The same of the raw record.
+    pub fx_peak_raw: (f64, f64),
     /// Highest elevation at the focal gauge (m above still water) and its time (s).
     pub crest: (f64, f64),
     /// Largest |hinge angle| (rad) and |hinge reaction| (N), hinged model only.
@@ -123,7 +130,8 @@ pub fn analyse(flume: &Flume, dir: &Path) -> Result<CaseResult, String> {
         flume: flume.clone(),
         dir: dir.to_path_buf(),
         summary,
-        fx_peak: max_by(&fx),
+        fx_peak: max_by(&smooth(&fx, SMOOTHING)),
+        fx_peak_raw: max_by(&fx),
         crest: max_by(&eta),
         angle_max,
         reaction_max,
@@ -133,6 +141,24 @@ pub fn analyse(flume: &Flume, dir: &Path) -> Result<CaseResult, String> {
         response_peak,
         reference: reference(flume.case, t0, t1),
     })
+}
+
+/// Centred moving average over `width` seconds of a record sampled at increasing times.
+pub fn smooth(s: &[(f64, f64)], width: f64) -> Vec<(f64, f64)> {
+    let (mut lo, mut hi, mut sum) = (0usize, 0usize, 0.0);
+    s.iter()
+        .map(|&(t, _)| {
+            while hi < s.len() && s[hi].0 <= t + 0.5 * width {
+                sum += s[hi].1;
+                hi += 1;
+            }
+            while s[lo].0 < t - 0.5 * width {
+                sum -= s[lo].1;
+                lo += 1;
+            }
+            (t, sum / (hi - lo) as f64)
+        })
+        .collect()
 }
 
 fn read_csv(path: &Path) -> Result<Vec<Vec<f64>>, String> {
@@ -210,6 +236,28 @@ pub fn parse_models(m: &str) -> Result<Vec<CylinderModel>, String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A one-sample spike is spread over the window; a slow sinusoid passes unchanged.
+    #[test]
+    fn smoothing_removes_spikes_and_keeps_the_wave() {
+        let s: Vec<(f64, f64)> = (0..1000)
+            .map(|i| {
+                let t = i as f64 * 0.005;
+                let spike = if i == 500 { 50.0 } else { 0.0 };
+                (t, (std::f64::consts::TAU * 0.7 * t).sin() + spike)
+            })
+            .collect();
+        let f = smooth(&s, SMOOTHING);
+        // Five samples span 25 ms at 5 ms: the spike is spread to a fifth.
+        let wave = s[500].1 - 50.0;
+        assert!((f[500].1 - wave - 10.0).abs() < 0.1, "{}", f[500].1);
+        let err = f[20..480]
+            .iter()
+            .zip(&s[20..480])
+            .map(|(a, b)| (a.1 - b.1).abs())
+            .fold(0.0, f64::max);
+        assert!(err < 2e-3, "{err}");
+    }
 
     #[test]
     fn case_and_model_lists() {

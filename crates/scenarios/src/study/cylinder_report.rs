@@ -2,13 +2,13 @@
 //! case (Fig. 6, 12, 15), Fx spectra (Fig. 14), peak force against focus amplitude (Fig. 7,
 //! 16), and η at the focal gauge against the second-order group.
 
-use super::cylinder::{CaseResult, RESPONSE_BAND};
+use super::cylinder::{smooth, CaseResult, RESPONSE_BAND, SMOOTHING};
 use super::flume::CylinderModel;
 use crate::plot::{lines, Series};
 use std::fmt::Write as _;
 use std::path::Path;
 
-const HEADER: &str = "case,model,amplitude_m,dp_m,inlet_x_m,coefsound,particles,steps,wall_s,crest_m,crest_theory_m,crest_t_s,fx_peak_n,fx_peak_t_s,mf_linear_n,mf_second_n,with_drag_n,fx_over_mf_second,angle_max_deg,reaction_max_n,response_peak_hz,error";
+const HEADER: &str = "case,model,amplitude_m,dp_m,inlet_x_m,coefsound,particles,steps,wall_s,crest_m,crest_theory_m,crest_t_s,fx_peak_n,fx_peak_t_s,fx_peak_raw_n,mf_linear_n,mf_second_n,with_drag_n,fx_over_mf_second,angle_max_deg,reaction_max_n,response_peak_hz,error";
 
 fn opt(v: Option<f64>, digits: usize) -> String {
     v.map_or(String::new(), |v| format!("{v:.digits$}"))
@@ -21,7 +21,7 @@ pub fn csv(rows: &[CaseResult]) -> String {
         let f = &r.flume;
         let _ = writeln!(
             s,
-            "{},{},{},{},{},{},{},{},{:.1},{:.4},{:.4},{:.3},{:.2},{:.3},{:.2},{:.2},{:.2},{:.3},{},{},{},{}",
+            "{},{},{},{},{},{},{},{},{:.1},{:.4},{:.4},{:.3},{:.2},{:.3},{:.2},{:.2},{:.2},{:.2},{:.3},{},{},{},{}",
             f.case.name(),
             f.model.name(),
             f.case.amplitude(),
@@ -36,6 +36,7 @@ pub fn csv(rows: &[CaseResult]) -> String {
             r.crest.1,
             r.fx_peak.0,
             r.fx_peak.1,
+            r.fx_peak_raw.0,
             r.reference.mf_linear,
             r.reference.mf_second,
             r.reference.with_drag,
@@ -52,13 +53,13 @@ pub fn csv(rows: &[CaseResult]) -> String {
 /// The Markdown table.
 pub fn markdown(rows: &[CaseResult]) -> String {
     let mut s = String::from(
-        "| case | model | A (m) | dp (m) | runtime (s) | crest (m) | 2nd-order crest (m) | peak Fx (N) | t of peak (s) | MF linear (N) | MF C_M, 2nd order (N) | SPH / MF 2nd | max angle (°) | max reaction (N) | Fx peak 3–20 Hz (Hz) |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
+        "| case | model | A (m) | dp (m) | runtime (s) | crest (m) | 2nd-order crest (m) | peak Fx, 25 ms mean (N) | t of peak (s) | raw peak (N) | MF linear (N) | MF C_M, 2nd order (N) | SPH / MF 2nd | max angle (°) | max reaction (N) | Fx peak 3–20 Hz (Hz) |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
     );
     for r in rows {
         let f = &r.flume;
         let _ = writeln!(
             s,
-            "| {} | {} | {} | {} | {:.0} | {:.3} | {:.3} | {:.1} | {:.2} | {:.1} | {:.1} | {:.2} | {} | {} | {} |{}",
+            "| {} | {} | {} | {} | {:.0} | {:.3} | {:.3} | {:.1} | {:.2} | {:.1} | {:.1} | {:.1} | {:.2} | {} | {} | {} |{}",
             f.case.name(),
             f.model.name(),
             f.case.amplitude(),
@@ -68,6 +69,7 @@ pub fn markdown(rows: &[CaseResult]) -> String {
             r.reference.crest,
             r.fx_peak.0,
             r.fx_peak.1,
+            r.fx_peak_raw.0,
             r.reference.mf_linear,
             r.reference.mf_second,
             r.fx_peak.0 / r.reference.mf_second,
@@ -96,14 +98,16 @@ pub fn write(rows: &[CaseResult], out: &Path) -> Result<(), String> {
         let of_case: Vec<&CaseResult> = rows.iter().filter(|r| r.flume.case == case).collect();
         let labels: Vec<String> = of_case
             .iter()
-            .map(|r| format!("SPH, {}", r.flume.model.name()))
+            .map(|r| format!("SPH, {} (25 ms mean)", r.flume.model.name()))
             .collect();
-        let mut fx: Vec<Series> = of_case
+        let smoothed: Vec<Vec<(f64, f64)>> =
+            of_case.iter().map(|r| smooth(&r.fx, SMOOTHING)).collect();
+        let mut fx: Vec<Series> = smoothed
             .iter()
             .zip(&labels)
-            .map(|(r, l)| Series {
+            .map(|(p, l)| Series {
                 label: l,
-                points: &r.fx,
+                points: p,
                 dots: false,
             })
             .collect();

@@ -210,17 +210,17 @@ mod tests {
     }
 
     /// The default scene of `spindrift run` is this study's quick flume, so its force is the
-    /// study's (`study cylinder --dp 0.06 --inlet -1.5 --outlet 1.5 --coefsound 10
-    /// --after 1 --cases T14BR2 --model fixed`).
+    /// study's (`study cylinder --dp 0.05 --inlet -1 --outlet 1 --lead 3 --after 0.75
+    /// --coefsound 10 --cases T14BR2 --model fixed`).
     #[test]
     fn quick_default_scene_is_a_study_flume() {
         let f = Flume {
-            inlet_x: -1.5,
-            outlet_x: 1.5,
-            lead: Flume::default_lead(-1.5),
-            after: 1.0,
+            inlet_x: -1.0,
+            outlet_x: 1.0,
+            lead: 3.0,
+            after: 0.75,
             coefsound: Some(10.0),
-            dp: Some(0.06),
+            dp: Some(0.05),
             ..Flume::paper(PaperCase::T14BR2, CylinderModel::Fixed)
         };
         let mut s = f.scene().unwrap();
