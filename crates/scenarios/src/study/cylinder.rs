@@ -26,9 +26,11 @@ pub struct CaseResult {
     pub flume: Flume,
     pub dir: PathBuf,
     pub summary: Summary,
-    /// Positive peak of Fx smoothed over [`SMOOTHING`] (N) and its time from the focus (s).
+    /// Positive peak of Fx smoothed over [`SMOOTHING`] (N) and its time from the focus (s),
+    /// searched within a quarter peak period of the crest at the focal gauge: the wave load,
+    /// not an acoustic spike elsewhere in the record.
     pub fx_peak: (f64, f64),
-    /// The same of the raw record.
+    /// The raw record's highest value anywhere.
     pub fx_peak_raw: (f64, f64),
     /// Highest elevation at the focal gauge (m above still water) and its time (s).
     pub crest: (f64, f64),
@@ -107,6 +109,12 @@ pub fn analyse(flume: &Flume, dir: &Path) -> Result<CaseResult, String> {
                 }
             })
     };
+    let crest = max_by(&eta);
+    let quarter = 0.25 * flume.case.peak_period();
+    let near_crest: Vec<(f64, f64)> = smooth(&fx, SMOOTHING)
+        .into_iter()
+        .filter(|p| (p.0 - crest.1).abs() <= quarter)
+        .collect();
     let hinged = flume.model == CylinderModel::Hinged;
     let fold = |f: &dyn Fn(&Vec<f64>) -> f64| body.iter().map(f).fold(0.0f64, f64::max);
     let angle_max = hinged.then(|| fold(&|r| r[8].abs()));
@@ -130,9 +138,9 @@ pub fn analyse(flume: &Flume, dir: &Path) -> Result<CaseResult, String> {
         flume: flume.clone(),
         dir: dir.to_path_buf(),
         summary,
-        fx_peak: max_by(&smooth(&fx, SMOOTHING)),
+        fx_peak: max_by(&near_crest),
         fx_peak_raw: max_by(&fx),
-        crest: max_by(&eta),
+        crest,
         angle_max,
         reaction_max,
         fx,
