@@ -4,7 +4,8 @@
 //! Set-up (reduced, stated): dp = 0.06 m (the cylinder is 2.75 particles across), inlet 1 m
 //! before the cylinder driven by the second-order group (theory inflow), outlet at +1 m with the
 //! damping zone from 0, the run starting 3 s before the linear focus (1 s ramp), c0 = 7 √(gh)
-//! ≈ 22 m/s (11× the fastest crest velocity).
+//! ≈ 22 m/s (11× the fastest crest velocity) for the fixed cylinder and 15 √(gh) for the
+//! hinged one (see below).
 //!
 //! Checks and references:
 //! - Non-breaking T14NB3 on the fixed cylinder: the peak Fx lies within a band around the
@@ -36,21 +37,21 @@ const F_BODIES: f64 = 7.12;
 /// The same cylinder on its spring in air (I_dry = 4.437 kg m²).
 const F_DRY: f64 = 11.84;
 
-fn flume(case: PaperCase, model: CylinderModel) -> Flume {
+fn flume(case: PaperCase, model: CylinderModel, coefsound: f64) -> Flume {
     Flume {
         inlet_x: -1.0,
         outlet_x: 1.0,
         lead: 3.0,
         after: 0.6,
-        coefsound: Some(7.0),
+        coefsound: Some(coefsound),
         dp: Some(DP),
         ..Flume::paper(case, model)
     }
 }
 
-fn run(case: PaperCase, model: CylinderModel) -> CaseResult {
+fn run(case: PaperCase, model: CylinderModel, coefsound: f64) -> CaseResult {
     let out = scratch_dir("cylinder-study");
-    let r = run_case(&flume(case, model), &out, false).expect("the study runs");
+    let r = run_case(&flume(case, model, coefsound), &out, false).expect("the study runs");
     assert!(r.summary.error.is_none(), "{:?}", r.summary.error);
     let ob = r.summary.open_boundaries.as_ref().expect("open flume");
     assert_eq!(ob.closure_error, 0.0, "mass balance {ob:?}");
@@ -88,7 +89,7 @@ fn still_water_frequency() -> f64 {
 
 #[test]
 fn breaking_and_non_breaking_loads_and_the_hinge_response() {
-    let nb = run(PaperCase::T14NB3, CylinderModel::Fixed);
+    let nb = run(PaperCase::T14NB3, CylinderModel::Fixed, 7.0);
     let ratio_nb = nb.fx_peak.0 / nb.reference.mf_second;
     assert!(
         (0.7..=1.3).contains(&ratio_nb),
@@ -103,7 +104,10 @@ fn breaking_and_non_breaking_loads_and_the_hinge_response() {
     // The breaking case runs on the hinged cylinder only: the paper found the hinge barely
     // changes the peak force (the fixed run is in docs/cylinder-study.md: 59.8 N against
     // 63.3 N hinged at this spacing), and one 3-D run less keeps CI short.
-    let br = run(PaperCase::T14BR2, CylinderModel::Hinged);
+    // c0 = 15 √(gh): the water column's lowest acoustic mode (≈ 0.93·coefsound Hz here,
+    // measured) must stay above the hinge band, or the spectrum peak is the fluid's, not the
+    // cylinder's (at coefsound 7 the fixed cylinder shows a 6.5 Hz peak of its own).
+    let br = run(PaperCase::T14BR2, CylinderModel::Hinged, 15.0);
     let ratio_br = br.fx_peak.0 / br.reference.mf_second;
     // Measured: 1.17 (non-breaking, fixed) and 1.16 (breaking, hinged); at 2.75 particles per
     // diameter the group steepens but does not overturn before the cylinder, so breaking adds

@@ -12,8 +12,11 @@ use crate::summary::Summary;
 use std::path::{Path, PathBuf};
 use waves::PaperCase;
 
-/// Hinged-cylinder response is read above this frequency, clear of the wave band (< 2 ω_p).
-pub const RESPONSE_BAND: (f64, f64) = (3.0, 20.0);
+/// Hinged-cylinder response is read in this band (Hz): above the wave band (< 2 ω_p) and
+/// below the paper cylinder's dry frequency on its spring, 11.84 Hz, which bounds the in-water
+/// one. Scene c0 must keep the water column's acoustic modes out of it: the lowest sits near
+/// 0.93·coefsound Hz in this 1 m deep flume (measured), so coefsound ≥ 14.
+pub const RESPONSE_BAND: (f64, f64) = (3.0, 12.0);
 
 /// Width of the centred moving average the peak force is read from (s). The weakly
 /// compressible fluid rings acoustically on a coarse body (spikes one sample wide); 25 ms

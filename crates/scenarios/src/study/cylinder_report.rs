@@ -2,7 +2,7 @@
 //! case (Fig. 6, 12, 15), Fx spectra (Fig. 14), peak force against focus amplitude (Fig. 7,
 //! 16), and η at the focal gauge against the second-order group.
 
-use super::cylinder::{smooth, CaseResult, RESPONSE_BAND, SMOOTHING};
+use super::cylinder::{smooth, CaseResult, SMOOTHING};
 use super::flume::CylinderModel;
 use crate::plot::{lines, Series};
 use std::fmt::Write as _;
@@ -53,7 +53,7 @@ pub fn csv(rows: &[CaseResult]) -> String {
 /// The Markdown table.
 pub fn markdown(rows: &[CaseResult]) -> String {
     let mut s = String::from(
-        "| case | model | A (m) | dp (m) | runtime (s) | crest (m) | 2nd-order crest (m) | peak Fx, 25 ms mean (N) | t of peak (s) | raw peak (N) | MF linear (N) | MF C_M, 2nd order (N) | SPH / MF 2nd | max angle (°) | max reaction (N) | Fx peak 3–20 Hz (Hz) |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
+        "| case | model | A (m) | dp (m) | runtime (s) | crest (m) | 2nd-order crest (m) | peak Fx, 25 ms mean (N) | t of peak (s) | raw peak (N) | MF linear (N) | MF C_M, 2nd order (N) | SPH / MF 2nd | max angle (°) | max reaction (N) | Fx peak 3–12 Hz (Hz) |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
     );
     for r in rows {
         let f = &r.flume;
@@ -151,7 +151,7 @@ pub fn write(rows: &[CaseResult], out: &Path) -> Result<(), String> {
                 .freq
                 .iter()
                 .zip(&s.amp)
-                .filter(|(f, _)| **f <= RESPONSE_BAND.1)
+                .filter(|(f, _)| **f <= 20.0)
                 .map(|(f, a)| (*f, *a))
                 .collect();
             Some((
