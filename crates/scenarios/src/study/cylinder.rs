@@ -4,7 +4,7 @@
 //! the same scene is read, not rerun; an interrupted one resumes from its last checkpoint.
 
 use super::flume::{CylinderModel, Flume};
-use super::reference::{reference, Reference};
+use super::reference::{reference, velocity_profile, Reference};
 use super::spectrum::{amplitude_spectrum, Spectrum};
 use crate::build::build;
 use crate::runner::{run, RunOptions};
@@ -43,6 +43,10 @@ pub struct CaseResult {
     /// Fx(t), t from the focus.
     pub fx: Vec<(f64, f64)>,
     pub eta: Vec<(f64, f64)>,
+    /// u(z) along x = 0 at the time of the crest: SPH and the second-order group, as
+    /// (u m/s, z m from still water).
+    pub profile: Vec<(f64, f64)>,
+    pub profile_theory: Vec<(f64, f64)>,
     pub spectrum: Option<Spectrum>,
     /// Highest Fx spectrum peak in [`RESPONSE_BAND`]: (Hz, N).
     pub response_peak: Option<(f64, f64)>,
@@ -113,6 +117,19 @@ pub fn analyse(flume: &Flume, dir: &Path) -> Result<CaseResult, String> {
             })
     };
     let crest = max_by(&eta);
+    // The at-maximum capture is the file's last block; earlier blocks are fixed-time ones.
+    let prof_rows = read_csv(&dir.join("gauges/u_focus_profile.csv")).unwrap_or_default();
+    let t_last = prof_rows.last().map_or(f64::NAN, |r| r[0]);
+    let profile: Vec<(f64, f64)> = prof_rows
+        .iter()
+        .filter(|r| r[0] == t_last && r[2].is_finite())
+        .map(|r| (r[2], r[1] - 1.0))
+        .collect();
+    let profile_theory = if t_last.is_finite() {
+        velocity_profile(flume.case, t_last - flume.lead)
+    } else {
+        vec![]
+    };
     let quarter = 0.25 * flume.case.peak_period();
     let near_crest: Vec<(f64, f64)> = smooth(&fx, SMOOTHING)
         .into_iter()
@@ -148,6 +165,8 @@ pub fn analyse(flume: &Flume, dir: &Path) -> Result<CaseResult, String> {
         reaction_max,
         fx,
         eta,
+        profile,
+        profile_theory,
         spectrum,
         response_peak,
         reference: reference(flume.case, t0, t1),
@@ -182,6 +201,7 @@ fn read_csv(path: &Path) -> Result<Vec<Vec<f64>>, String> {
                 .map(|v| v.trim().parse::<f64>().or(Ok(f64::NAN)))
                 .collect::<Result<Vec<f64>, String>>()
         })
+        .filter(|r| r.as_ref().map_or(true, |r| r[0].is_finite()))
         .collect()
 }
 

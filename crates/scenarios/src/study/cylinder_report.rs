@@ -8,10 +8,14 @@ use crate::plot::{lines, Series};
 use std::fmt::Write as _;
 use std::path::Path;
 
-const HEADER: &str = "case,model,amplitude_m,dp_m,inlet_x_m,coefsound,particles,steps,wall_s,crest_m,crest_theory_m,crest_t_s,fx_peak_n,fx_peak_t_s,fx_peak_raw_n,mf_linear_n,mf_second_n,with_drag_n,fx_over_mf_second,angle_max_deg,reaction_max_n,response_peak_hz,error";
+const HEADER: &str = "case,model,amplitude_m,dp_m,inlet_x_m,coefsound,particles,steps,wall_s,crest_m,crest_theory_m,crest_t_s,fx_peak_n,fx_peak_t_s,fx_peak_raw_n,mf_linear_n,mf_second_n,with_drag_n,fx_over_mf_second,u_max_m_s,u_max_theory_m_s,angle_max_deg,reaction_max_n,response_peak_hz,error";
 
 fn opt(v: Option<f64>, digits: usize) -> String {
     v.map_or(String::new(), |v| format!("{v:.digits$}"))
+}
+
+fn umax(p: &[(f64, f64)]) -> f64 {
+    p.iter().map(|q| q.0).fold(f64::NAN, f64::max)
 }
 
 /// One CSV row per run.
@@ -21,7 +25,7 @@ pub fn csv(rows: &[CaseResult]) -> String {
         let f = &r.flume;
         let _ = writeln!(
             s,
-            "{},{},{},{},{},{},{},{},{:.1},{:.4},{:.4},{:.3},{:.2},{:.3},{:.2},{:.2},{:.2},{:.2},{:.3},{},{},{},{}",
+            "{},{},{},{},{},{},{},{},{:.1},{:.4},{:.4},{:.3},{:.2},{:.3},{:.2},{:.2},{:.2},{:.2},{:.3},{:.3},{:.3},{},{},{},{}",
             f.case.name(),
             f.model.name(),
             f.case.amplitude(),
@@ -41,6 +45,8 @@ pub fn csv(rows: &[CaseResult]) -> String {
             r.reference.mf_second,
             r.reference.with_drag,
             r.fx_peak.0 / r.reference.mf_second,
+            umax(&r.profile),
+            umax(&r.profile_theory),
             opt(r.angle_max.map(f64::to_degrees), 3),
             opt(r.reaction_max, 1),
             opt(r.response_peak.map(|p| p.0), 3),
@@ -53,13 +59,13 @@ pub fn csv(rows: &[CaseResult]) -> String {
 /// The Markdown table.
 pub fn markdown(rows: &[CaseResult]) -> String {
     let mut s = String::from(
-        "| case | model | A (m) | dp (m) | runtime (s) | crest (m) | 2nd-order crest (m) | peak Fx, 25 ms mean (N) | t of peak (s) | raw peak (N) | MF linear (N) | MF C_M, 2nd order (N) | SPH / MF 2nd | max angle (°) | max reaction (N) | Fx peak 3–12 Hz (Hz) |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
+        "| case | model | A (m) | dp (m) | runtime (s) | crest (m) | 2nd-order crest (m) | peak Fx, 25 ms mean (N) | t of peak (s) | raw peak (N) | MF linear (N) | MF C_M, 2nd order (N) | SPH / MF 2nd | u max at crest, SPH / 2nd order (m/s) | max angle (°) | max reaction (N) | Fx peak 3–12 Hz (Hz) |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
     );
     for r in rows {
         let f = &r.flume;
         let _ = writeln!(
             s,
-            "| {} | {} | {} | {} | {:.0} | {:.3} | {:.3} | {:.1} | {:.2} | {:.1} | {:.1} | {:.1} | {:.2} | {} | {} | {} |{}",
+            "| {} | {} | {} | {} | {:.0} | {:.3} | {:.3} | {:.1} | {:.2} | {:.1} | {:.1} | {:.1} | {:.2} | {:.2} / {:.2} | {} | {} | {} |{}",
             f.case.name(),
             f.model.name(),
             f.case.amplitude(),
@@ -73,6 +79,8 @@ pub fn markdown(rows: &[CaseResult]) -> String {
             r.reference.mf_linear,
             r.reference.mf_second,
             r.fx_peak.0 / r.reference.mf_second,
+            umax(&r.profile),
+            umax(&r.profile_theory),
             opt(r.angle_max.map(f64::to_degrees), 3),
             opt(r.reaction_max, 0),
             opt(r.response_peak.map(|p| p.0), 2),
@@ -123,6 +131,24 @@ pub fn write(rows: &[CaseResult], out: &Path) -> Result<(), String> {
             "t from linear focus (s)",
             "Fx (N)",
             &fx,
+        )?;
+        lines(
+            &out.join(format!("profile_{name}.png")),
+            &format!("{case}: u along x = 0 at the crest (z from still water)"),
+            "u (m/s)",
+            "z (m)",
+            &[
+                Series {
+                    label: "SPH",
+                    points: &of_case[0].profile,
+                    dots: true,
+                },
+                Series {
+                    label: "second-order group",
+                    points: &of_case[0].profile_theory,
+                    dots: false,
+                },
+            ],
         )?;
         lines(
             &out.join(format!("eta_{name}.png")),

@@ -82,6 +82,24 @@ pub fn reference(case: PaperCase, t0: f64, t1: f64) -> Reference {
     r
 }
 
+/// The second-order group's horizontal velocity at x = 0 (the focal gauge line, away from the
+/// cylinder) at time t from the focus: (u, z from still water) from the bed to the surface.
+pub fn velocity_profile(case: PaperCase, t: f64) -> Vec<(f64, f64)> {
+    let sec = case
+        .group()
+        .components(64)
+        .build()
+        .expect("paper groups build");
+    let top = waves::WaveModel::elevation(&sec, 0.0, 0.0, t);
+    let depth = PaperCase::DEPTH;
+    (0..=60)
+        .map(|i| {
+            let z = -depth + (top + depth) * i as f64 / 60.0;
+            (waves::WaveModel::velocity(&sec, 0.0, 0.0, z, t)[0], z)
+        })
+        .collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
