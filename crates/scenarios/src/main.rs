@@ -109,6 +109,10 @@ enum StudyCmd {
         /// Speed of sound as a multiple of sqrt(g h) (the scenes: 20).
         #[arg(long)]
         coefsound: Option<f64>,
+        /// Drive the inlet from this time-series CSV (times in scene time) instead of the
+        /// second-order group.
+        #[arg(long)]
+        timeseries: Option<String>,
         /// Study directory (default: runs/cylinder-study).
         #[arg(long)]
         out: Option<PathBuf>,
@@ -277,6 +281,7 @@ fn main() -> ExitCode {
                     lead,
                     after,
                     coefsound,
+                    timeseries,
                     out,
                     threads: t,
                 },
@@ -296,6 +301,7 @@ fn main() -> ExitCode {
             base.after = after;
             base.coefsound = coefsound;
             base.dp = dp;
+            base.timeseries = timeseries;
             let out = out.unwrap_or_else(|| PathBuf::from("runs/cylinder-study"));
             match cylinder::study(&base, &cases, &models, &out) {
                 Ok(rows) => {

@@ -50,6 +50,10 @@ pub struct Flume {
     /// Speed of sound as a multiple of √(g h) (the templates: 20).
     pub coefsound: Option<f64>,
     pub dp: Option<f64>,
+    /// Drive the inlet from a time-series file (the `waves` crate's CSV v1, times in scene
+    /// time) instead of the second-order group, as the paper drove it from its external
+    /// model. The references stay the case's second-order group.
+    pub timeseries: Option<String>,
 }
 
 impl Flume {
@@ -64,6 +68,7 @@ impl Flume {
             after: 1.5,
             coefsound: None,
             dp: None,
+            timeseries: None,
         }
     }
 
@@ -161,6 +166,9 @@ impl Flume {
         let wave = &mut v["inlet"]["wave"]["focused"];
         wave["case"] = Value::from(self.case.name());
         wave["focus_t"] = Value::from(self.lead);
+        if let Some(path) = &self.timeseries {
+            v["inlet"]["wave"] = serde_json::json!({ "time_series": { "path": path } });
+        }
         v["end_time"] = Value::from(self.lead + self.after);
         if let Some(c) = self.coefsound {
             v["physics"]["coefsound"] = Value::from(c);
@@ -253,6 +261,12 @@ mod tests {
         assert!(matches!(
             s.bodies[0].joint,
             crate::scene::Joint::Hinge { .. }
+        ));
+        f.timeseries = Some("inflow.csv".into());
+        let s = f.scene().unwrap();
+        assert!(matches!(
+            &s.inlet.as_ref().unwrap().wave,
+            WaveSpec::TimeSeries { path } if path == "inflow.csv"
         ));
         f.inlet_x = 0.0;
         let e = f.scene().unwrap_err().to_string();
