@@ -14,8 +14,9 @@ use waves::PaperCase;
 
 /// Hinged-cylinder response is read in this band (Hz): above the wave band (< 2 ω_p) and
 /// below the paper cylinder's dry frequency on its spring, 11.84 Hz, which bounds the in-water
-/// one. Scene c0 must keep the water column's acoustic modes out of it: the lowest sits near
-/// 0.93·coefsound Hz in this 1 m deep flume (measured), so coefsound ≥ 14.
+/// one. Scene c0 must keep the water's acoustic modes out of it: in this 1 m deep flume the
+/// lowest shows in the fixed cylinder's Fx at about c0 / 3.3 m (6.5, 9.0 and 19.7 Hz at
+/// coefsound 7, 10 and 20, measured), so coefsound ≥ 14.
 pub const RESPONSE_BAND: (f64, f64) = (3.0, 12.0);
 
 /// Width of the centred moving average the peak force is read from (s). The weakly
