@@ -137,7 +137,8 @@ pub fn analyse(flume: &Flume, dir: &Path) -> Result<CaseResult, String> {
         .filter(|p| (p.0 - crest.1).abs() <= quarter)
         .collect();
     let hinged = flume.model == CylinderModel::Hinged;
-    let fold = |f: &dyn Fn(&Vec<f64>) -> f64| body.iter().map(f).fold(0.0f64, f64::max);
+    // The first record precedes any fluid load (the joint then holds the dry weight alone).
+    let fold = |f: &dyn Fn(&Vec<f64>) -> f64| body.iter().skip(1).map(f).fold(0.0f64, f64::max);
     let angle_max = hinged.then(|| fold(&|r| r[8].abs()));
     let reaction_max =
         hinged.then(|| fold(&|r| (r[21] * r[21] + r[22] * r[22] + r[23] * r[23]).sqrt()));
