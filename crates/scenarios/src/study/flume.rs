@@ -109,23 +109,23 @@ impl Flume {
         // of undisturbed water, the outlet room for the damping zone.
         if !(self.inlet_x.is_finite() && self.inlet_x <= -0.5) {
             return Err(bad(
-                "inlet_x",
+                "inlet_x (--inlet)",
                 self.inlet_x,
                 "≤ −0.5 m (upstream of the cylinder)",
             ));
         }
         if !(self.outlet_x.is_finite() && self.outlet_x >= 0.5) {
             return Err(bad(
-                "outlet_x",
+                "outlet_x (--outlet)",
                 self.outlet_x,
                 "≥ 0.5 m (downstream of the cylinder)",
             ));
         }
         if !(self.lead.is_finite() && self.lead > 0.0) {
-            return Err(bad("lead", self.lead, "> 0 s"));
+            return Err(bad("lead (--lead)", self.lead, "> 0 s"));
         }
         if !(self.after.is_finite() && self.after > 0.0) {
-            return Err(bad("after", self.after, "> 0 s"));
+            return Err(bad("after (--after)", self.after, "> 0 s"));
         }
         // Margins beyond the inlet and outlet planes are the template's.
         let (t_in, t_out) = (num(&v["inlet"]["x"]), num(&v["outlet"]["x"]));
