@@ -113,4 +113,20 @@ mod tests {
             assert_eq!(b.bodies.len(), s.bodies.len(), "{name}");
         }
     }
+
+    /// A periodic width that is not a whole number of dp is refused with the field, the value
+    /// and two spacings that fit (0.5 m at dp 0.06 left a leaking gap at the seam).
+    #[test]
+    fn periodic_width_must_hold_whole_layers() {
+        let s = super::resolve("paper-t14br2-fixed-3d").unwrap();
+        let e = crate::build::build(&s, Some(0.06))
+            .err()
+            .expect("refused")
+            .to_string();
+        assert!(
+            e.contains("`dp` = 0.06") && e.contains("0.055556 (9 layers)") && e.contains("0.0625"),
+            "{e}"
+        );
+        assert!(crate::build::build(&s, Some(0.5 / 9.0)).is_ok());
+    }
 }
