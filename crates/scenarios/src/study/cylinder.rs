@@ -4,7 +4,7 @@
 //! the same scene is read, not rerun; an interrupted one resumes from its last checkpoint.
 
 use super::flume::{CylinderModel, Flume};
-use super::reference::{reference, velocity_profile, Reference};
+use super::reference::{reference, Reference};
 use super::spectrum::{amplitude_spectrum, Spectrum};
 use crate::build::build;
 use crate::runner::{run, RunOptions};
@@ -44,10 +44,9 @@ pub struct CaseResult {
     /// Fx(t), t from the focus.
     pub fx: Vec<(f64, f64)>,
     pub eta: Vec<(f64, f64)>,
-    /// u(z) along x = 0 at the time of the crest: SPH and the second-order group, as
-    /// (u m/s, z m from still water).
+    /// u(z) along x = 0 at the time of the crest, (u m/s, z m from still water); the
+    /// second-order group's is `reference.profile`.
     pub profile: Vec<(f64, f64)>,
-    pub profile_theory: Vec<(f64, f64)>,
     pub spectrum: Option<Spectrum>,
     /// Highest Fx spectrum peak in [`RESPONSE_BAND`]: (Hz, N).
     pub response_peak: Option<(f64, f64)>,
@@ -126,11 +125,6 @@ pub fn analyse(flume: &Flume, dir: &Path) -> Result<CaseResult, String> {
         .filter(|r| r[0] == t_last && r[2].is_finite())
         .map(|r| (r[2], r[1] - 1.0))
         .collect();
-    let profile_theory = if t_last.is_finite() {
-        velocity_profile(flume.case, t_last - flume.lead)
-    } else {
-        vec![]
-    };
     let quarter = 0.25 * flume.case.peak_period();
     let near_crest: Vec<(f64, f64)> = smooth(&fx, SMOOTHING)
         .into_iter()
@@ -168,10 +162,14 @@ pub fn analyse(flume: &Flume, dir: &Path) -> Result<CaseResult, String> {
         fx,
         eta,
         profile,
-        profile_theory,
         spectrum,
         response_peak,
-        reference: reference(flume.case, t0, t1),
+        reference: reference(
+            flume.case,
+            t0,
+            t1,
+            t_last.is_finite().then(|| t_last - flume.lead),
+        ),
     })
 }
 

@@ -10,7 +10,7 @@
 //! - The same with drag (C_D = 1), the upper end of what quasi-static loads give.
 
 use waves::loads::{Cylinder, MacCamyFuchs, Morison};
-use waves::{Order, PaperCase};
+use waves::{FocusedGroup, Order, PaperCase, WaveModel};
 
 const RHO: f64 = 1000.0;
 
@@ -28,6 +28,8 @@ pub struct Reference {
     pub series: Vec<(f64, f64)>,
     /// (t, η) of the second-order group at the focal gauge.
     pub eta: Vec<(f64, f64)>,
+    /// (u, z from still water) along x = 0 at the profile time, if one was asked for.
+    pub profile: Vec<(f64, f64)>,
 }
 
 /// The equivalent inertia coefficient of MacCamy–Fuchs for wavenumber k, depth h, radius a:
@@ -38,8 +40,9 @@ pub fn mf_inertia_coefficient(k: f64, depth: f64, radius: f64) -> f64 {
     f / (RHO * std::f64::consts::PI * radius * radius * waves::GRAVITY * (k * depth).tanh())
 }
 
-/// References for `case` on the paper's cylinder over t ∈ [t0, t1] (s from the focus).
-pub fn reference(case: PaperCase, t0: f64, t1: f64) -> Reference {
+/// References for `case` on the paper's cylinder over t ∈ [t0, t1] (s from the focus), and
+/// the velocity profile at `profile_t` when given.
+pub fn reference(case: PaperCase, t0: f64, t1: f64, profile_t: Option<f64>) -> Reference {
     let cyl = Cylinder::PAPER;
     let depth = PaperCase::DEPTH;
     let kp = waves::dispersion::wavenumber_from_period(case.peak_period(), depth, waves::GRAVITY);
@@ -66,6 +69,7 @@ pub fn reference(case: PaperCase, t0: f64, t1: f64) -> Reference {
         crest: f64::NEG_INFINITY,
         series: vec![],
         eta: vec![],
+        profile: profile_t.map_or(vec![], |t| velocity_profile(&sec, t)),
     };
     let n = ((t1 - t0) / 0.005).ceil().max(1.0) as usize;
     for i in 0..=n {
@@ -74,7 +78,7 @@ pub fn reference(case: PaperCase, t0: f64, t1: f64) -> Reference {
         let f2 = inertia.load(&sec, &cyl, t).force[0];
         r.mf_second = r.mf_second.max(f2);
         r.with_drag = r.with_drag.max(drag.load(&sec, &cyl, t).force[0]);
-        let eta = waves::WaveModel::elevation(&sec, 0.0, 0.0, t);
+        let eta = sec.elevation(0.0, 0.0, t);
         r.crest = r.crest.max(eta);
         r.series.push((t, f2));
         r.eta.push((t, eta));
@@ -82,20 +86,15 @@ pub fn reference(case: PaperCase, t0: f64, t1: f64) -> Reference {
     r
 }
 
-/// The second-order group's horizontal velocity at x = 0 (the focal gauge line, away from the
-/// cylinder) at time t from the focus: (u, z from still water) from the bed to the surface.
-pub fn velocity_profile(case: PaperCase, t: f64) -> Vec<(f64, f64)> {
-    let sec = case
-        .group()
-        .components(64)
-        .build()
-        .expect("paper groups build");
-    let top = waves::WaveModel::elevation(&sec, 0.0, 0.0, t);
+/// The group's horizontal velocity at x = 0 (the focal gauge line, away from the cylinder) at
+/// time t from the focus: (u, z from still water) from the bed to the surface.
+fn velocity_profile(group: &FocusedGroup, t: f64) -> Vec<(f64, f64)> {
+    let top = group.elevation(0.0, 0.0, t);
     let depth = PaperCase::DEPTH;
     (0..=60)
         .map(|i| {
             let z = -depth + (top + depth) * i as f64 / 60.0;
-            (waves::WaveModel::velocity(&sec, 0.0, 0.0, z, t)[0], z)
+            (group.velocity(0.0, 0.0, z, t)[0], z)
         })
         .collect()
 }
@@ -122,7 +121,8 @@ mod tests {
     #[test]
     fn ordering_for_the_paper_groups() {
         for c in [PaperCase::T12NB3, PaperCase::T14BR2] {
-            let r = reference(c, -1.0, 1.0);
+            let r = reference(c, -1.0, 1.0, Some(0.0));
+            assert_eq!(r.profile.len(), 61);
             assert!(
                 r.mf_second > r.mf_linear && r.with_drag > r.mf_second,
                 "{r:?}"
