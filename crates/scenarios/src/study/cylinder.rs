@@ -168,7 +168,7 @@ pub fn analyse(flume: &Flume, dir: &Path) -> Result<CaseResult, String> {
             flume.case,
             t0,
             t1,
-            t_last.is_finite().then(|| t_last - flume.lead),
+            t_last.is_finite().then_some(t_last - flume.lead),
         ),
     })
 }
