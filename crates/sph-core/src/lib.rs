@@ -16,6 +16,7 @@
 #![allow(clippy::needless_range_loop)]
 
 pub mod bodies;
+mod corrected;
 pub mod damping;
 pub mod eos;
 pub mod gauges;

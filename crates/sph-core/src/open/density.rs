@@ -2,8 +2,8 @@
 //! corrected interpolation mDBC uses (so a buffer carries the fluid's pressure gradient into
 //! its layers), or hydrostatic under the buffer's level.
 
+use crate::corrected::DensityMoments;
 use crate::grid::Grid;
-use crate::mdbc::solve;
 use crate::model::Model;
 use crate::particles::{Kind, Particles};
 
@@ -18,14 +18,11 @@ pub fn extrapolated(
     xb: [f64; 3],
 ) -> Option<f64> {
     let k = &model.kernel;
-    let dim3 = model.dim.n() == 3;
-    let comps: &[usize] = if dim3 { &[0, 1, 2] } else { &[0, 2] };
-    let mut a = [[0.0f64; 4]; 4];
-    let mut b = [0.0f64; 4];
     let cell = grid.cell_of_point(xg);
     if !grid.fluid_near(cell) {
         return None;
     }
+    let mut m = DensityMoments::new(model.dim.n() == 3);
     grid.for_each_range(cell, |range, s| {
         for j in range {
             if p.kind[j] != Kind::Fluid {
@@ -42,37 +39,11 @@ pub fn extrapolated(
                 continue;
             }
             let rd = r2.sqrt();
-            let (w, f) = (k.w(rd), k.f(rd));
             let rho = p.rho[j] as f64;
-            let vol = model.mass / rho;
-            a[0][0] += vol * w;
-            b[0] += vol * rho * w;
-            for (ci, &c) in comps.iter().enumerate() {
-                let g = f * r[c];
-                a[0][ci + 1] += vol * r[c] * w;
-                a[ci + 1][0] += vol * g;
-                b[ci + 1] += vol * rho * g;
-                for (ck, &cc) in comps.iter().enumerate() {
-                    a[ci + 1][ck + 1] += vol * g * r[cc];
-                }
-            }
+            m.add(model.mass / rho, rho, k.w(rd), k.f(rd), r);
         }
     });
-    if a[0][0] <= 0.0 {
-        return None;
-    }
-    let n = comps.len() + 1;
-    Some(match solve(&a, &b, n) {
-        Some(sol) => {
-            sol[0]
-                + comps
-                    .iter()
-                    .enumerate()
-                    .map(|(ci, &c)| sol[ci + 1] * (xb[c] - xg[c]))
-                    .sum::<f64>()
-        }
-        None => b[0] / a[0][0],
-    })
+    m.density_at([xb[0] - xg[0], xb[1] - xg[1], xb[2] - xg[2]])
 }
 
 /// ρ under a free surface at `level` (never below ρ0: a buffer above the fluid's level would
