@@ -305,7 +305,7 @@ fn main() -> ExitCode {
             let out = out.unwrap_or_else(|| PathBuf::from("runs/cylinder-study"));
             match cylinder::study(&base, &cases, &models, &out) {
                 Ok(rows) => {
-                    print!("{}", scenarios::study::cylinder_report::markdown(&rows));
+                    print!("{}", scenarios::study::cylinder_table::markdown(&rows));
                     println!("wrote {}", out.join("cylinder.md").display());
                     ExitCode::SUCCESS
                 }

@@ -1,97 +1,12 @@
-//! The cylinder study's table (CSV, Markdown) and the plots of the paper's figures: Fx(t) per
-//! case (Fig. 6, 12, 15), Fx spectra (Fig. 14), peak force against focus amplitude (Fig. 7,
-//! 16), and η at the focal gauge against the second-order group.
+//! The cylinder study's outputs: the table (`cylinder_table`) and the plots of the paper's
+//! figures: Fx(t) per case (Fig. 6, 12, 15), Fx spectra (Fig. 14), peak force against focus
+//! amplitude (Fig. 7, 16), and η at the focal gauge against the second-order group.
 
 use super::cylinder::{smooth, CaseResult, SMOOTHING};
+use super::cylinder_table::{csv, markdown};
 use super::flume::CylinderModel;
 use crate::plot::{lines, Series};
-use std::fmt::Write as _;
 use std::path::Path;
-
-const HEADER: &str = "case,model,amplitude_m,dp_m,inlet_x_m,coefsound,particles,steps,wall_s,crest_m,crest_theory_m,crest_t_s,fx_peak_n,fx_peak_t_s,fx_peak_raw_n,mf_linear_n,mf_second_n,with_drag_n,fx_over_mf_second,u_max_m_s,u_max_theory_m_s,angle_max_deg,reaction_max_n,response_peak_hz,error";
-
-fn opt(v: Option<f64>, digits: usize) -> String {
-    v.map_or(String::new(), |v| format!("{v:.digits$}"))
-}
-
-fn umax(p: &[(f64, f64)]) -> f64 {
-    p.iter().map(|q| q.0).fold(f64::NAN, f64::max)
-}
-
-/// One CSV row per run.
-pub fn csv(rows: &[CaseResult]) -> String {
-    let mut s = format!("{HEADER}\n");
-    for r in rows {
-        let f = &r.flume;
-        let _ = writeln!(
-            s,
-            "{},{},{},{},{},{},{},{},{:.1},{:.4},{:.4},{:.3},{:.2},{:.3},{:.2},{:.2},{:.2},{:.2},{:.3},{:.3},{:.3},{},{},{},{}",
-            f.case.name(),
-            f.model.name(),
-            f.case.amplitude(),
-            r.summary.dp,
-            f.inlet_x,
-            f.coefsound.map_or(String::new(), |c| c.to_string()),
-            r.summary.particles_final,
-            r.summary.steps,
-            r.summary.wall_time_s,
-            r.crest.0,
-            r.reference.crest,
-            r.crest.1,
-            r.fx_peak.0,
-            r.fx_peak.1,
-            r.fx_peak_raw.0,
-            r.reference.mf_linear,
-            r.reference.mf_second,
-            r.reference.with_drag,
-            r.fx_peak.0 / r.reference.mf_second,
-            umax(&r.profile),
-            umax(&r.reference.profile),
-            opt(r.angle_max.map(f64::to_degrees), 3),
-            opt(r.reaction_max, 1),
-            opt(r.response_peak.map(|p| p.0), 3),
-            r.summary.error.clone().unwrap_or_default().replace(',', ";"),
-        );
-    }
-    s
-}
-
-/// The Markdown table.
-pub fn markdown(rows: &[CaseResult]) -> String {
-    let mut s = String::from(
-        "| case | model | A (m) | dp (m) | runtime (s) | crest (m) | 2nd-order crest (m) | peak Fx, 25 ms mean (N) | t of peak (s) | raw peak (N) | MF linear (N) | MF C_M, 2nd order (N) | SPH / MF 2nd | u max at crest, SPH / 2nd order (m/s) | max angle (°) | max reaction (N) | Fx peak 3–12 Hz (Hz) |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
-    );
-    for r in rows {
-        let f = &r.flume;
-        let _ = writeln!(
-            s,
-            "| {} | {} | {} | {} | {:.0} | {:.3} | {:.3} | {:.1} | {:.2} | {:.1} | {:.1} | {:.1} | {:.2} | {:.2} / {:.2} | {} | {} | {} |{}",
-            f.case.name(),
-            f.model.name(),
-            f.case.amplitude(),
-            r.summary.dp,
-            r.summary.wall_time_s,
-            r.crest.0,
-            r.reference.crest,
-            r.fx_peak.0,
-            r.fx_peak.1,
-            r.fx_peak_raw.0,
-            r.reference.mf_linear,
-            r.reference.mf_second,
-            r.fx_peak.0 / r.reference.mf_second,
-            umax(&r.profile),
-            umax(&r.reference.profile),
-            opt(r.angle_max.map(f64::to_degrees), 3),
-            opt(r.reaction_max, 0),
-            opt(r.response_peak.map(|p| p.0), 2),
-            r.summary
-                .error
-                .as_ref()
-                .map_or(String::new(), |e| format!(" unstable: {e}")),
-        );
-    }
-    s
-}
 
 /// Writes `cylinder.csv`, `cylinder.md` and the PNGs into `out`.
 pub fn write(rows: &[CaseResult], out: &Path) -> Result<(), String> {

@@ -3,6 +3,7 @@
 
 pub mod cylinder;
 pub mod cylinder_report;
+pub mod cylinder_table;
 pub mod flume;
 pub mod reference;
 pub mod resolution;
