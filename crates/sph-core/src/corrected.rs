@@ -4,6 +4,10 @@
 //! support is cut by a wall or an open boundary. mDBC's wall ghosts and the open-boundary
 //! buffers both extrapolate with it.
 
+use crate::grid::Grid;
+use crate::kernel::Wendland;
+use crate::particles::{Kind, Particles};
+
 /// Below this |det| the corrected system is treated as singular (partial kernel support near a
 /// free surface or a corner) and the Shepard average is used. The matrix is dimensionless
 /// (see `solve`), so the bound does not depend on dp.
@@ -19,7 +23,7 @@ pub(crate) struct DensityMoments {
 }
 
 impl DensityMoments {
-    pub(crate) fn new(dim3: bool) -> Self {
+    fn new(dim3: bool) -> Self {
         Self {
             a: [[0.0; 4]; 4],
             b: [0.0; 4],
@@ -30,7 +34,7 @@ impl DensityMoments {
     /// Adds one neighbour of volume `vol` and density `rho` at `r` = x_j − x_node, with the
     /// kernel's W and F (∇W = F r) there.
     #[inline]
-    pub(crate) fn add(&mut self, vol: f64, rho: f64, w: f64, f: f64, r: [f64; 3]) {
+    fn add(&mut self, vol: f64, rho: f64, w: f64, f: f64, r: [f64; 3]) {
         let (a, b) = (&mut self.a, &mut self.b);
         a[0][0] += vol * w;
         b[0] += vol * rho * w;
@@ -43,6 +47,45 @@ impl DensityMoments {
                 a[ci + 1][ck + 1] += vol * grad * r[cc];
             }
         }
+    }
+
+    /// Gathers the fluid within the kernel support of `xg`, whose cell `cell` the caller has
+    /// found to have fluid near it; `each(j, V_j, W)` sees every neighbour too (mDBC averages
+    /// the fluid velocity with the same weights).
+    pub(crate) fn gather(
+        dim3: bool,
+        k: &Wendland,
+        mass: f64,
+        grid: &Grid,
+        p: &Particles,
+        xg: [f64; 3],
+        mut each: impl FnMut(usize, f64, f64),
+    ) -> Self {
+        let mut m = Self::new(dim3);
+        grid.for_each_range(grid.cell_of_point(xg), |range, s| {
+            for j in range {
+                if p.kind[j] != Kind::Fluid {
+                    continue;
+                }
+                let xj = p.pos[j];
+                let r = [
+                    xj[0] + s[0] - xg[0],
+                    xj[1] + s[1] - xg[1],
+                    xj[2] + s[2] - xg[2],
+                ];
+                let r2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
+                if r2 >= k.support2 {
+                    continue;
+                }
+                let rd = r2.sqrt();
+                let w = k.w(rd);
+                let rho = p.rho[j] as f64;
+                let vol = mass / rho;
+                m.add(vol, rho, w, k.f(rd), r);
+                each(j, vol, w);
+            }
+        });
+        m
     }
 
     /// Σ V W: the Shepard normaliser (zero when no fluid was in reach).
@@ -116,7 +159,6 @@ fn solve(a: &[[f64; 4]; 4], b: &[f64; 4], n: usize) -> Option<[f64; 4]> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::kernel::Wendland;
 
     #[test]
     fn solver_solves_and_rejects_singular() {

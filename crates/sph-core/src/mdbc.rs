@@ -6,7 +6,7 @@
 use crate::corrected::DensityMoments;
 use crate::grid::Grid;
 use crate::model::Model;
-use crate::particles::{Kind, Particles};
+use crate::particles::Particles;
 use rayon::prelude::*;
 
 /// Updates density (and, with no-slip, the velocity seen by the fluid) of every wall particle.
@@ -52,32 +52,11 @@ pub fn refresh_walls(
                     *out = [rho0, vw[0], vw[1], vw[2]];
                     return;
                 }
-                let mut m = DensityMoments::new(dim3);
                 let mut vsum = [0.0f64; 3];
-                grid.for_each_range(cell, |range, s| {
-                    for j in range {
-                        if p.kind[j] != Kind::Fluid {
-                            continue;
-                        }
-                        let xj = p.pos[j];
-                        let r = [
-                            xj[0] + s[0] - xg[0],
-                            xj[1] + s[1] - xg[1],
-                            xj[2] + s[2] - xg[2],
-                        ];
-                        let r2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
-                        if r2 >= k.support2 {
-                            continue;
-                        }
-                        let rd = r2.sqrt();
-                        let wv = k.w(rd);
-                        let rho = p.rho[j] as f64;
-                        let vol = mass / rho;
-                        m.add(vol, rho, wv, k.f(rd), r);
-                        let vj = p.vel[j];
-                        for c in 0..3 {
-                            vsum[c] += vol * wv * vj[c] as f64;
-                        }
+                let m = DensityMoments::gather(dim3, k, mass, grid, p, xg, |j, vol, w| {
+                    let vj = p.vel[j];
+                    for c in 0..3 {
+                        vsum[c] += vol * w * vj[c] as f64;
                     }
                 });
                 // ρ_b = ρ_g + ∇ρ_g·(x_b − x_g), with x_b − x_g = −g.

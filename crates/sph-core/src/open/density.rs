@@ -5,7 +5,7 @@
 use crate::corrected::DensityMoments;
 use crate::grid::Grid;
 use crate::model::Model;
-use crate::particles::{Kind, Particles};
+use crate::particles::Particles;
 
 /// ρ at `xb` from the fluid around `xg` (its mirror across the plane): ρ_g + ∇ρ_g·(x_b − x_g)
 /// when the moment system is well conditioned, the Shepard average otherwise, and None
@@ -17,32 +17,19 @@ pub fn extrapolated(
     xg: [f64; 3],
     xb: [f64; 3],
 ) -> Option<f64> {
-    let k = &model.kernel;
     let cell = grid.cell_of_point(xg);
     if !grid.fluid_near(cell) {
         return None;
     }
-    let mut m = DensityMoments::new(model.dim.n() == 3);
-    grid.for_each_range(cell, |range, s| {
-        for j in range {
-            if p.kind[j] != Kind::Fluid {
-                continue;
-            }
-            let xj = p.pos[j];
-            let r = [
-                xj[0] + s[0] - xg[0],
-                xj[1] + s[1] - xg[1],
-                xj[2] + s[2] - xg[2],
-            ];
-            let r2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
-            if r2 >= k.support2 {
-                continue;
-            }
-            let rd = r2.sqrt();
-            let rho = p.rho[j] as f64;
-            m.add(model.mass / rho, rho, k.w(rd), k.f(rd), r);
-        }
-    });
+    let m = DensityMoments::gather(
+        model.dim.n() == 3,
+        &model.kernel,
+        model.mass,
+        grid,
+        p,
+        xg,
+        |_, _, _| {},
+    );
     m.density_at([xb[0] - xg[0], xb[1] - xg[1], xb[2] - xg[2]])
 }
 
