@@ -116,6 +116,9 @@ enum StudyCmd {
         /// Study directory (default: runs/cylinder-study).
         #[arg(long)]
         out: Option<PathBuf>,
+        /// Start no run: tabulate and plot the runs of these knobs that have finished.
+        #[arg(long)]
+        report_only: bool,
         #[arg(long)]
         threads: Option<usize>,
     },
@@ -283,6 +286,7 @@ fn main() -> ExitCode {
                     coefsound,
                     timeseries,
                     out,
+                    report_only,
                     threads: t,
                 },
         } => {
@@ -303,7 +307,7 @@ fn main() -> ExitCode {
             base.dp = dp;
             base.timeseries = timeseries;
             let out = out.unwrap_or_else(|| PathBuf::from("runs/cylinder-study"));
-            match cylinder::study(&base, &cases, &models, &out) {
+            match cylinder::study(&base, &cases, &models, &out, report_only) {
                 Ok(rows) => {
                     print!("{}", scenarios::study::cylinder_table::markdown(&rows));
                     println!("wrote {}", out.join("cylinder.md").display());

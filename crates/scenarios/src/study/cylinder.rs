@@ -4,6 +4,7 @@
 //! the same scene is read, not rerun; an interrupted one resumes from its last checkpoint.
 
 use super::flume::{CylinderModel, Flume};
+use super::load_cycle::{load_cycle, LoadCycle};
 use super::reference::{reference, Reference};
 use super::spectrum::{amplitude_spectrum, Spectrum};
 use crate::build::build;
@@ -34,6 +35,8 @@ pub struct CaseResult {
     /// searched within a quarter peak period of the crest at the focal gauge: the wave load,
     /// not an acoustic spike elsewhere in the record.
     pub fx_peak: (f64, f64),
+    /// The smoothed record's rebound after the peak (the secondary load cycle) and its noise.
+    pub cycle: LoadCycle,
     /// The raw record's highest value anywhere.
     pub fx_peak_raw: (f64, f64),
     /// Highest elevation at the focal gauge (m above still water) and its time (s).
@@ -53,14 +56,26 @@ pub struct CaseResult {
     pub reference: Reference,
 }
 
+/// Whether `dir` holds this scene (so a checkpoint there may be resumed), and whether that
+/// run finished.
+fn run_state(scene: &crate::scene::Scene, dir: &Path) -> (bool, bool) {
+    let same_scene = crate::validate::load(&dir.join("scene.json"))
+        .map(|s| &s == scene)
+        .unwrap_or(false);
+    (same_scene, same_scene && dir.join("summary.json").is_file())
+}
+
+/// Whether `out` already holds a finished run of this flume.
+pub fn has_finished(flume: &Flume, out: &Path) -> Result<bool, String> {
+    let scene = flume.scene().map_err(|e| e.to_string())?;
+    Ok(run_state(&scene, &out.join(flume.run_name())).1)
+}
+
 /// Runs (or reads) one flume under `out/<case>-<model>/`.
 pub fn run_case(flume: &Flume, out: &Path, progress: bool) -> Result<CaseResult, String> {
     let scene = flume.scene().map_err(|e| e.to_string())?;
     let dir = out.join(flume.run_name());
-    let same_scene = crate::validate::load(&dir.join("scene.json"))
-        .map(|s| s == scene)
-        .unwrap_or(false);
-    let finished = same_scene && dir.join("summary.json").is_file();
+    let (same_scene, finished) = run_state(&scene, &dir);
     if !finished {
         let built = build(&scene, None).map_err(|e| e.to_string())?;
         let resume = if same_scene {
@@ -126,10 +141,14 @@ pub fn analyse(flume: &Flume, dir: &Path) -> Result<CaseResult, String> {
         .map(|r| (r[2], r[1] - 1.0))
         .collect();
     let quarter = 0.25 * flume.case.peak_period();
-    let near_crest: Vec<(f64, f64)> = smooth(&fx, SMOOTHING)
-        .into_iter()
+    let smoothed = smooth(&fx, SMOOTHING);
+    let near_crest: Vec<(f64, f64)> = smoothed
+        .iter()
+        .copied()
         .filter(|p| (p.0 - crest.1).abs() <= quarter)
         .collect();
+    let fx_peak = max_by(&near_crest);
+    let cycle = load_cycle(&smoothed, fx_peak.1, 2.0 * quarter);
     let hinged = flume.model == CylinderModel::Hinged;
     // The first record precedes any fluid load (the joint then holds the dry weight alone).
     let fold = |f: &dyn Fn(&Vec<f64>) -> f64| body.iter().skip(1).map(f).fold(0.0f64, f64::max);
@@ -154,7 +173,8 @@ pub fn analyse(flume: &Flume, dir: &Path) -> Result<CaseResult, String> {
         flume: flume.clone(),
         dir: dir.to_path_buf(),
         summary,
-        fx_peak: max_by(&near_crest),
+        fx_peak,
+        cycle,
         fx_peak_raw: max_by(&fx),
         crest,
         angle_max,
@@ -206,12 +226,14 @@ fn read_csv(path: &Path) -> Result<Vec<Vec<f64>>, String> {
 }
 
 /// Runs every case × model on flumes made from `base` (its case and model are replaced), and
-/// writes the table and plots into `out`.
+/// writes the table and plots into `out`. With `report_only`, runs nothing: the table holds
+/// the runs that have finished (to redo the analysis, or to look while a study is running).
 pub fn study(
     base: &Flume,
     cases: &[PaperCase],
     models: &[CylinderModel],
     out: &Path,
+    report_only: bool,
 ) -> Result<Vec<CaseResult>, String> {
     std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
     // Every scene is checked before the first run starts, so a bad knob costs nothing.
@@ -230,9 +252,23 @@ pub fn study(
     }
     let mut rows = vec![];
     for f in &flumes {
+        if report_only && !has_finished(f, out)? {
+            eprintln!(
+                "study: no finished run of {} in {}",
+                f.run_name(),
+                out.display()
+            );
+            continue;
+        }
         rows.push(run_case(f, out, true)?);
         // The table grows as runs finish, so an interrupted study still reports.
         super::cylinder_report::write(&rows, out)?;
+    }
+    if rows.is_empty() {
+        return Err(format!(
+            "--report-only: {} holds no finished run of these knobs (same dp, inlet, outlet, lead, after, coefsound and time series)",
+            out.display()
+        ));
     }
     Ok(rows)
 }

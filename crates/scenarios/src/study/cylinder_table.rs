@@ -76,6 +76,19 @@ const COLUMNS: &[Column] = &[
     col("fx_peak_t_s", "t of peak (s)", Some(3), 2, |r| {
         num(r.fx_peak.1)
     }),
+    col("secondary_n", "secondary cycle (N)", Some(2), 1, |r| {
+        num(r.cycle.secondary)
+    }),
+    col("secondary_t_s", "", Some(3), 0, |r| {
+        num(r.cycle.secondary_t)
+    }),
+    col(
+        "rising_wiggle_n",
+        "rising-limb wiggle (N)",
+        Some(2),
+        1,
+        |r| num(r.cycle.rising_wiggle),
+    ),
     col("fx_peak_raw_n", "raw peak (N)", Some(2), 1, |r| {
         num(r.fx_peak_raw.0)
     }),
@@ -183,6 +196,11 @@ mod tests {
                 ..Default::default()
             },
             fx_peak: (60.0, -0.1),
+            cycle: crate::study::load_cycle::LoadCycle {
+                secondary: 3.0,
+                secondary_t: 0.1,
+                rising_wiggle: 1.0,
+            },
             fx_peak_raw: (78.0, 0.2),
             crest: (0.16, -0.03),
             angle_max: angle,
