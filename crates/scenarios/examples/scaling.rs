@@ -50,14 +50,7 @@ fn main() {
         }
         curves.push((case.to_string(), pts));
     }
-    let series: Vec<Series> = curves
-        .iter()
-        .map(|(l, p)| Series {
-            label: l,
-            points: p,
-            dots: false,
-        })
-        .collect();
+    let series: Vec<Series> = curves.iter().map(|(l, p)| Series::line(l, p)).collect();
     lines(
         &out.join("scaling.png"),
         "Time per particle-step against problem size",

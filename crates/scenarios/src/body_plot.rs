@@ -17,11 +17,7 @@ pub fn write(out: &Path, name: &str, rec: &[BodyRecord]) -> Result<(), String> {
         &format!("{name}: horizontal fluid force"),
         "t (s)",
         "Fx (N; N/m in 2-D)",
-        &[Series {
-            label: "Fx",
-            points: &fx,
-            dots: false,
-        }],
+        &[Series::line("Fx", &fx)],
     )?;
     if rec.iter().any(|r| r.angle != 0.0) {
         let a: Vec<(f64, f64)> = rec.iter().map(|r| (r.time, r.angle.to_degrees())).collect();
@@ -30,11 +26,7 @@ pub fn write(out: &Path, name: &str, rec: &[BodyRecord]) -> Result<(), String> {
             &format!("{name}: hinge angle"),
             "t (s)",
             "angle (°)",
-            &[Series {
-                label: "angle",
-                points: &a,
-                dots: false,
-            }],
+            &[Series::line("angle", &a)],
         )?;
     }
     Ok(())

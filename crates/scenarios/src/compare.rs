@@ -157,18 +157,7 @@ pub fn kleefsman(run: &Path, reference_dir: &Path) -> Result<Vec<SignalError>, S
                 &format!("SPHERIC Test 2, {name}"),
                 "time (s)",
                 unit,
-                &[
-                    Series {
-                        label: &rl,
-                        points: reference,
-                        dots: false,
-                    },
-                    Series {
-                        label: &sl,
-                        points: sim,
-                        dots: false,
-                    },
-                ],
+                &[Series::line(&rl, reference), Series::line(&sl, sim)],
             )?;
         }
     }

@@ -247,16 +247,8 @@ fn plot_pair(
         "time (s)",
         "elevation (m)",
         &[
-            Series {
-                label: what,
-                points: theory,
-                dots: false,
-            },
-            Series {
-                label: "Spindrift SPH",
-                points: sim,
-                dots: false,
-            },
+            Series::line(what, theory),
+            Series::line("Spindrift SPH", sim),
         ],
     )
 }
@@ -307,16 +299,8 @@ fn profile_at_max(
         "u (m/s)",
         "z above still water (m)",
         &[
-            Series {
-                label: "second-order theory",
-                points: &theory,
-                dots: false,
-            },
-            Series {
-                label: "Spindrift SPH",
-                points: &sph,
-                dots: true,
-            },
+            Series::line("second-order theory", &theory),
+            Series::dots("Spindrift SPH", &sph),
         ],
     )?;
     Ok(Some(ProfileResult {

@@ -35,6 +35,26 @@ pub struct Series<'a> {
     pub dots: bool,
 }
 
+impl<'a> Series<'a> {
+    /// A curve (theory, or a dense record).
+    pub fn line(label: &'a str, points: &'a [(f64, f64)]) -> Self {
+        Series {
+            label,
+            points,
+            dots: false,
+        }
+    }
+
+    /// Dots (measurements, or a few runs).
+    pub fn dots(label: &'a str, points: &'a [(f64, f64)]) -> Self {
+        Series {
+            label,
+            points,
+            dots: true,
+        }
+    }
+}
+
 const COLOURS: [RGBColor; 6] = [
     RGBColor(0, 0, 0),
     RGBColor(214, 39, 40),

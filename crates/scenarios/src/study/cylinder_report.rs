@@ -28,17 +28,12 @@ pub fn write(rows: &[CaseResult], out: &Path) -> Result<(), String> {
         let mut fx: Vec<Series> = smoothed
             .iter()
             .zip(&labels)
-            .map(|(p, l)| Series {
-                label: l,
-                points: p,
-                dots: false,
-            })
+            .map(|(p, l)| Series::line(l, p))
             .collect();
-        fx.push(Series {
-            label: "MacCamy–Fuchs C_M, 2nd-order kinematics",
-            points: &of_case[0].reference.series,
-            dots: false,
-        });
+        fx.push(Series::line(
+            "MacCamy–Fuchs C_M, 2nd-order kinematics",
+            &of_case[0].reference.series,
+        ));
         let name = case.name().to_lowercase();
         lines(
             &out.join(format!("fx_{name}.png")),
@@ -53,16 +48,8 @@ pub fn write(rows: &[CaseResult], out: &Path) -> Result<(), String> {
             "u (m/s)",
             "z (m)",
             &[
-                Series {
-                    label: "SPH",
-                    points: &of_case[0].profile,
-                    dots: true,
-                },
-                Series {
-                    label: "second-order group",
-                    points: &of_case[0].reference.profile,
-                    dots: false,
-                },
+                Series::dots("SPH", &of_case[0].profile),
+                Series::line("second-order group", &of_case[0].reference.profile),
             ],
         )?;
         lines(
@@ -71,16 +58,8 @@ pub fn write(rows: &[CaseResult], out: &Path) -> Result<(), String> {
             "t from linear focus (s)",
             "η (m)",
             &[
-                Series {
-                    label: "SPH",
-                    points: &of_case[0].eta,
-                    dots: false,
-                },
-                Series {
-                    label: "second-order group",
-                    points: &of_case[0].reference.eta,
-                    dots: false,
-                },
+                Series::line("SPH", &of_case[0].eta),
+                Series::line("second-order group", &of_case[0].reference.eta),
             ],
         )?;
     }
@@ -101,14 +80,7 @@ pub fn write(rows: &[CaseResult], out: &Path) -> Result<(), String> {
             ))
         })
         .collect();
-    let series: Vec<Series> = spectra
-        .iter()
-        .map(|(l, p)| Series {
-            label: l,
-            points: p,
-            dots: false,
-        })
-        .collect();
+    let series: Vec<Series> = spectra.iter().map(|(l, p)| Series::line(l, p)).collect();
     lines(
         &out.join("spectra.png"),
         "Amplitude spectrum of Fx (Hann window, from 3 s before the focus)",
@@ -135,21 +107,9 @@ pub fn write(rows: &[CaseResult], out: &Path) -> Result<(), String> {
         "A (m)",
         "peak Fx (N)",
         &[
-            Series {
-                label: "SPH fixed",
-                points: &fixed,
-                dots: true,
-            },
-            Series {
-                label: "SPH hinged",
-                points: &hinged,
-                dots: true,
-            },
-            Series {
-                label: "MacCamy–Fuchs C_M, 2nd order",
-                points: &theory,
-                dots: true,
-            },
+            Series::dots("SPH fixed", &fixed),
+            Series::dots("SPH hinged", &hinged),
+            Series::dots("MacCamy–Fuchs C_M, 2nd order", &theory),
         ],
     )
 }

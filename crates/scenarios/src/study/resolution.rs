@@ -161,11 +161,7 @@ fn write(rows: &[Row], scene: &Scene, out: &Path) -> Result<(), String> {
     let series: Vec<plot::Series> = names
         .iter()
         .zip(&pts)
-        .map(|(n, p)| plot::Series {
-            label: n,
-            points: p,
-            dots: true,
-        })
+        .map(|(n, p)| plot::Series::dots(n, p))
         .collect();
     plot::lines(
         &out.join("resolution.png"),
