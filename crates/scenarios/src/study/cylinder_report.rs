@@ -62,32 +62,12 @@ pub fn write(rows: &[CaseResult], out: &Path) -> Result<(), String> {
                 Series::line("second-order group", &of_case[0].reference.eta),
             ],
         )?;
+        spectra(
+            &of_case,
+            &out.join(format!("spectrum_{name}.png")),
+            case.name(),
+        )?;
     }
-    let spectra: Vec<(String, Vec<(f64, f64)>)> = rows
-        .iter()
-        .filter_map(|r| {
-            let s = r.spectrum.as_ref()?;
-            let pts = s
-                .freq
-                .iter()
-                .zip(&s.amp)
-                .filter(|(f, _)| **f <= 20.0)
-                .map(|(f, a)| (*f, *a))
-                .collect();
-            Some((
-                format!("{} {}", r.flume.case.name(), r.flume.model.name()),
-                pts,
-            ))
-        })
-        .collect();
-    let series: Vec<Series> = spectra.iter().map(|(l, p)| Series::line(l, p)).collect();
-    lines(
-        &out.join("spectra.png"),
-        "Amplitude spectrum of Fx (Hann window, from 3 s before the focus)",
-        "f (Hz)",
-        "|Fx| (N)",
-        &series,
-    )?;
     let peaks = |m: CylinderModel| -> Vec<(f64, f64)> {
         rows.iter()
             .filter(|r| r.flume.model == m)
@@ -111,5 +91,31 @@ pub fn write(rows: &[CaseResult], out: &Path) -> Result<(), String> {
             Series::dots("SPH hinged", &hinged),
             Series::dots("MacCamy–Fuchs C_M, 2nd order", &theory),
         ],
+    )
+}
+
+/// Fx amplitude spectra of one case's runs, up to 20 Hz (the paper's Fig. 14).
+fn spectra(rows: &[&CaseResult], path: &Path, case: &str) -> Result<(), String> {
+    let spectra: Vec<(String, Vec<(f64, f64)>)> = rows
+        .iter()
+        .filter_map(|r| {
+            let s = r.spectrum.as_ref()?;
+            let pts = s
+                .freq
+                .iter()
+                .zip(&s.amp)
+                .filter(|(f, _)| **f <= 20.0)
+                .map(|(f, a)| (*f, *a))
+                .collect();
+            Some((format!("SPH, {}", r.flume.model.name()), pts))
+        })
+        .collect();
+    let series: Vec<Series> = spectra.iter().map(|(l, p)| Series::line(l, p)).collect();
+    lines(
+        path,
+        &format!("{case}: amplitude spectrum of Fx (Hann window, from 3 s before the focus)"),
+        "f (Hz)",
+        "|Fx| (N)",
+        &series,
     )
 }
