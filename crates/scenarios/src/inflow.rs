@@ -4,7 +4,7 @@
 use crate::scene::Scene;
 use crate::scene_open::{BufferDensity, Inlet, OutletLevel, OutletVelocity, WaveOrder, WaveSpec};
 use crate::validate::SceneError;
-use sph_core::open::{DensityRule, LevelRule, Still, VelocityRule, Zone};
+use sph_core::open::{DensityRule, LevelControl, LevelRule, Still, VelocityRule, Zone};
 use sph_core::{Inflow, Model};
 use std::sync::Arc;
 use waves::{FocusedGroup, Order, PaperCase, RegularWave, TimeSeriesWave, WaveModel};
@@ -163,6 +163,13 @@ fn density(d: BufferDensity) -> DensityRule {
     }
 }
 
+/// The names of the zones `zones` makes, in its order.
+pub fn plane_names(scene: &Scene) -> Vec<&'static str> {
+    let inlet = scene.inlet.as_ref().map(|_| "inlet");
+    let outlet = scene.outlet.as_ref().map(|_| "outlet");
+    inlet.into_iter().chain(outlet).collect()
+}
+
 /// The zones of a scene (empty without inlet and outlet).
 pub fn zones(scene: &Scene, model: &Model) -> Result<Vec<Zone>, SceneError> {
     let lateral = |y: Option<[f64; 2]>| y.unwrap_or([model.domain.min[1], model.domain.max[1]]);
@@ -191,6 +198,18 @@ pub fn zones(scene: &Scene, model: &Model) -> Result<Vec<Zone>, SceneError> {
         z.layers = i.layers;
         z.lateral = lateral(i.y);
         z.density = density(i.density);
+        z.level_control = i.level_control.map(|c| {
+            let width = if model.dim.n() == 3 {
+                z.lateral[1] - z.lateral[0]
+            } else {
+                1.0
+            };
+            LevelControl {
+                tau: c.tau,
+                filter: c.filter,
+                cross_section: (i.still_water_level - i.bed) * width,
+            }
+        });
         out.push(z);
     }
     if let Some(o) = &scene.outlet {

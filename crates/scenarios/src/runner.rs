@@ -284,7 +284,7 @@ pub fn run(built: Built, resume: Option<Saved>, opts: &RunOptions) -> Result<Run
         removed_out_of_domain: state.removed_out_of_domain,
         open_boundaries: open
             .as_ref()
-            .map(|_| crate::summary::OpenBalance::of(&state)),
+            .map(|_| crate::summary::OpenBalance::of(&state, &crate::inflow::plane_names(&scene))),
         warnings,
         error: instability.as_ref().map(|e| e.to_string()),
         bodies: body_series

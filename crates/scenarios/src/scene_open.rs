@@ -101,6 +101,21 @@ pub struct Inlet {
     /// does not rise.
     #[serde(default = "yes")]
     pub return_current: bool,
+    /// Returns the water the flume loses through its planes with a slow uniform current at
+    /// the inlet (sph-core `LevelControl`); absent: none.
+    #[serde(default)]
+    pub level_control: Option<LevelControlSpec>,
+}
+
+/// `inlet.level_control`: the relaxation time of the flume's water volume and the low-pass
+/// that keeps the waves' own flux through the plane out of the correction.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LevelControlSpec {
+    /// Seconds over which a deficit of water is returned.
+    pub tau: f64,
+    /// Seconds of the deficit's low-pass (one wave period or more).
+    pub filter: f64,
 }
 
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]

@@ -85,10 +85,22 @@ pub struct OpenBalance {
     pub closure_error: f64,
     /// (present − initial) / initial: the net change of fluid mass.
     pub net_change: f64,
+    /// The same books plane by plane (inlet first), so a loss can be traced to its plane.
+    #[serde(default)]
+    pub planes: Vec<PlaneBook>,
+}
+
+/// Fluid created and removed at one open-boundary plane.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct PlaneBook {
+    pub plane: String,
+    pub created: u64,
+    pub removed: u64,
 }
 
 impl OpenBalance {
-    pub fn of(state: &sph_core::State) -> Self {
+    /// `planes` names the zones in their order (the scene's inlet, then its outlet).
+    pub fn of(state: &sph_core::State, planes: &[&str]) -> Self {
         let b = state.open.balance;
         let present = state.particles.count(sph_core::Kind::Fluid) as u64;
         let out = state.removed_out_of_domain;
@@ -100,6 +112,15 @@ impl OpenBalance {
             present,
             closure_error: b.closure_error(present, out),
             net_change: b.net_change(present),
+            planes: planes
+                .iter()
+                .zip(&state.open.per_zone)
+                .map(|(name, c)| PlaneBook {
+                    plane: name.to_string(),
+                    created: c[0],
+                    removed: c[1],
+                })
+                .collect(),
         }
     }
 }

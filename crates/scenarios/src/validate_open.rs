@@ -53,6 +53,16 @@ pub fn validate(s: &Scene) -> Result<(), SceneError> {
             i.ramp >= 0.0 && i.ramp <= s.end_time,
             "0 ≤ ramp ≤ end_time (s)",
         )?;
+        if let Some(c) = &i.level_control {
+            for (f, v) in [("tau", c.tau), ("filter", c.filter)] {
+                range(
+                    format!("inlet.level_control.{f}"),
+                    v,
+                    v > 0.0 && v <= s.end_time,
+                    "0 < value ≤ end_time (s)",
+                )?;
+            }
+        }
         let room = i.z_max - i.still_water_level;
         match &i.wave {
             WaveSpec::Still | WaveSpec::TimeSeries { .. } => {}
@@ -208,6 +218,20 @@ mod tests {
             (
                 ok.replace("\"x\": 0,", "\"x\": 0, \"layers\": 0,"),
                 "inlet.layers",
+            ),
+            (
+                ok.replace(
+                    "\"x\": 0,",
+                    "\"x\": 0, \"level_control\": {\"tau\": 0, \"filter\": 0.5},",
+                ),
+                "inlet.level_control.tau",
+            ),
+            (
+                ok.replace(
+                    "\"x\": 0,",
+                    "\"x\": 0, \"level_control\": {\"tau\": 0.5, \"filter\": 2},",
+                ),
+                "inlet.level_control.filter",
             ),
         ] {
             match parse(&scene(&bad)) {

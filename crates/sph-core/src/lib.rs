@@ -40,7 +40,7 @@ pub use grid::Grid;
 pub use guard::{Instability, InstabilityKind};
 pub use kernel::Wendland;
 pub use model::{Aabb, Diffusion, Dim, Model, WallTreatment};
-pub use open::{Inflow, MassBalance, OpenBoundaries, OpenState, Zone};
+pub use open::{Inflow, LevelControl, MassBalance, OpenBoundaries, OpenState, Zone};
 pub use particles::{Kind, Particles};
 pub use state::State;
 pub use step::{step, step_with, Scratch, StepReport};

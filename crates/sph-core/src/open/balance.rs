@@ -11,6 +11,13 @@ pub struct OpenState {
     pub buffer_base: u32,
     pub next_id: u32,
     pub balance: MassBalance,
+    /// Per zone: (created, removed) through that zone's plane, in the zones' order.
+    #[serde(default)]
+    pub per_zone: Vec<[u64; 2]>,
+    /// Per zone with a level control: the fluid deficit (particles), low-passed over the
+    /// control's filter time (see `LevelControl`).
+    #[serde(default)]
+    pub deficit: Vec<f64>,
 }
 
 /// Fluid particles counted through the open boundaries. All particles have the same mass, so

@@ -18,7 +18,7 @@ mod update;
 mod zone;
 
 pub use balance::{MassBalance, OpenState};
-pub use zone::{DensityRule, LevelRule, VelocityRule, Zone};
+pub use zone::{DensityRule, LevelControl, LevelRule, VelocityRule, Zone};
 
 use crate::model::Model;
 use crate::particles::Kind;
@@ -119,6 +119,8 @@ impl OpenBoundaries {
             created: 0,
             removed: 0,
         };
+        state.open.per_zone = vec![[0; 2]; self.zones.len()];
+        state.open.deficit = vec![0.0; self.zones.len()];
         update::regenerate(self, model, state, None, 0.0);
     }
 

@@ -163,3 +163,66 @@ fn zones_outside_the_domain_are_refused() {
     z.sign = 0.5;
     assert!(OpenBoundaries::new(&m, vec![z]).is_err());
 }
+
+/// Reference: volume conservation of the correction. 30 particles lost elsewhere (counted
+/// as out of the domain) are a deficit of 30 dp² of water; a still inlet with a level control
+/// returns exactly them, ten rows at a time, and then stops. Its current D dp²/(A τ) moves the
+/// rows by dp per ∫D dt = 10 τ (A = 10 dp). The rows start half a dp from the plane, so the
+/// batches come at t = 5τ/30, then τ/6 + 10τ/20 and τ/6 + τ/2 + 10τ/10: all 30 by 2τ.
+#[test]
+fn level_control_returns_what_was_lost_and_stops() {
+    let m = model();
+    let mut z = inlet(0.0, 1.0);
+    let tau = 0.2;
+    z.level_control = Some(LevelControl {
+        tau,
+        filter: 1e-3,
+        cross_section: 0.2,
+    });
+    let ob = OpenBoundaries::new(&m, vec![z]).unwrap();
+    let mut st = State::default();
+    ob.init(&m, &mut st);
+    st.removed_out_of_domain = 30;
+    let dt = 1e-4;
+    let mut created_at = vec![];
+    while st.time < 3.0 * tau {
+        st.time += dt;
+        let before = st.open.balance.created;
+        update::regenerate(&ob, &m, &mut st, None, dt);
+        if st.open.balance.created > before {
+            created_at.push((st.time, st.open.balance.created - before));
+        }
+    }
+    let b = st.open.balance;
+    assert_eq!(b.created, 30, "{created_at:?}");
+    assert_eq!(st.open.per_zone, vec![[30, 0]]);
+    let want = [tau / 6.0, tau * 2.0 / 3.0, tau * 5.0 / 3.0];
+    assert_eq!(created_at.len(), 3, "{created_at:?}");
+    for ((t, n), w) in created_at.iter().zip(want) {
+        assert_eq!(*n, 10);
+        assert!(
+            (t - w).abs() < 0.02 * tau,
+            "{created_at:?} against {want:?}"
+        );
+    }
+    assert!(st.open.deficit[0].abs() < 1e-6, "{:?}", st.open.deficit);
+}
+
+#[test]
+fn level_control_needs_an_imposed_velocity_and_positive_times() {
+    let m = model();
+    let c = LevelControl {
+        tau: 1.0,
+        filter: 1.0,
+        cross_section: 0.2,
+    };
+    let mut z = inlet(0.0, 1.0);
+    z.velocity = VelocityRule::ZeroGradient;
+    z.level_control = Some(c);
+    let e = OpenBoundaries::new(&m, vec![z]).unwrap_err();
+    assert!(e.contains("not imposed"), "{e}");
+    let mut z = inlet(0.0, 1.0);
+    z.level_control = Some(LevelControl { tau: 0.0, ..c });
+    let e = OpenBoundaries::new(&m, vec![z]).unwrap_err();
+    assert!(e.contains("tau = 0"), "{e}");
+}

@@ -36,9 +36,19 @@ pub(super) fn regenerate(
     let t = state.time;
     let p = &state.particles;
     let open = &mut state.open;
+    // Checkpoints written before the per-zone books have none.
+    open.per_zone.resize(ob.zones.len(), [0; 2]);
+    open.deficit.resize(ob.zones.len(), 0.0);
+    let b = open.balance;
+    let deficit_now = b.initial as f64 - b.expected(state.removed_out_of_domain) as f64;
     let mut points: Vec<Point> = vec![];
     for (zi, zone) in ob.zones.iter().enumerate() {
         let rows = &ob.rows[zi];
+        let extra = zone.level_control.map_or(0.0, |c| {
+            let d = &mut open.deficit[zi];
+            *d += (deficit_now - *d) * (dt / c.filter).min(1.0);
+            zone.sign * c.current(*d, model.dp.powi(model.dim.n() as i32))
+        });
         let levels = column_levels(zone, model, grid, p, rows, t);
         let base = open.buffer_base + ob.id_offset[zi];
         let row_points: Vec<Vec<Point>> = open.phase[zi]
@@ -57,7 +67,11 @@ pub(super) fn regenerate(
                     (VelocityRule::Imposed, _) => None,
                 };
                 let velocity = |x: [f64; 3], at: f64| {
-                    sampled.unwrap_or_else(|| zone.inflow.velocity(at, x[0], x[1], x[2]))
+                    sampled.unwrap_or_else(|| {
+                        let mut v = zone.inflow.velocity(at, x[0], x[1], x[2]);
+                        v[zone.axis] += extra;
+                        v
+                    })
                 };
                 let level = |x: [f64; 3]| match zone.level {
                     LevelRule::Imposed => zone.inflow.elevation(t, x[0], x[1]),
@@ -128,7 +142,10 @@ pub(super) fn regenerate(
     let removed = remove_crossed(ob, model, &mut state.particles);
     let p = &mut state.particles;
     let open = &mut state.open;
-    open.balance.removed += removed as u64;
+    for (book, n) in open.per_zone.iter_mut().zip(&removed) {
+        book[1] += n;
+        open.balance.removed += n;
+    }
     for (q, r) in points.iter().zip(rho) {
         match q.id {
             Some(id) => p.push(q.x, q.v, r, Kind::Buffer, id),
@@ -136,6 +153,7 @@ pub(super) fn regenerate(
                 p.push(q.x, q.v, r, Kind::Fluid, open.next_id);
                 open.next_id += 1;
                 open.balance.created += 1;
+                open.per_zone[q.zone][0] += 1;
             }
         }
     }
@@ -182,18 +200,20 @@ fn column_levels(
 }
 
 /// Drops every buffer particle and the fluid that lies across a plane; returns how many fluid
-/// particles went.
-pub(super) fn remove_crossed(ob: &OpenBoundaries, model: &Model, p: &mut Particles) -> usize {
+/// particles went, per zone (the first zone whose plane a particle crossed).
+pub(super) fn remove_crossed(ob: &OpenBoundaries, model: &Model, p: &mut Particles) -> Vec<u64> {
     let dim3 = model.dim.n() == 3;
     let mut j = 0;
-    let mut removed = 0;
+    let mut removed = vec![0; ob.zones.len()];
     for i in 0..p.len() {
         let keep = match p.kind[i] {
             Kind::Buffer => false,
             Kind::Fluid => {
-                let out = ob.zones.iter().any(|z| z.outside(&p.pos[i], dim3));
-                removed += out as usize;
-                !out
+                let out = ob.zones.iter().position(|z| z.outside(&p.pos[i], dim3));
+                if let Some(z) = out {
+                    removed[z] += 1;
+                }
+                out.is_none()
             }
             _ => true,
         };

@@ -33,6 +33,29 @@ pub enum DensityRule {
     Hydrostatic,
 }
 
+/// A uniform normal current added to an imposed inflow that returns the water the run has
+/// lost through its planes (or takes back what it gained): u_c = D V_p / (A τ), with D the
+/// fluid deficit in particles (initial − expected, every plane and the domain's edges
+/// counted) low-passed over `filter` seconds, V_p = dp^dim one particle's volume and A the
+/// zone's wetted cross-section. It relaxes the water volume toward the initial one with time
+/// constant τ, as a wavemaker's drift correction does. The low-pass keeps the wave's own
+/// oscillating flux through the plane (about H L / 4π each way per period) out of the current;
+/// a filter of one wave period passes a fifth of it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LevelControl {
+    pub tau: f64,
+    pub filter: f64,
+    /// Wetted area of the plane (m², or m in 2-D): depth × width.
+    pub cross_section: f64,
+}
+
+impl LevelControl {
+    /// The normal current (m/s, into the fluid) for a filtered deficit of `deficit` particles.
+    pub fn current(&self, deficit: f64, particle_volume: f64) -> f64 {
+        deficit * particle_volume / (self.cross_section * self.tau)
+    }
+}
+
 /// A plane normal to x or y with the fluid on the side the normal points to.
 #[derive(Clone)]
 pub struct Zone {
@@ -51,6 +74,8 @@ pub struct Zone {
     pub level: LevelRule,
     pub density: DensityRule,
     pub inflow: Arc<dyn Inflow>,
+    /// Only with an imposed velocity; None: the inflow as it is.
+    pub level_control: Option<LevelControl>,
 }
 
 impl std::fmt::Debug for Zone {
@@ -65,6 +90,7 @@ impl std::fmt::Debug for Zone {
             .field("velocity", &self.velocity)
             .field("level", &self.level)
             .field("density", &self.density)
+            .field("level_control", &self.level_control)
             .finish_non_exhaustive()
     }
 }
@@ -84,6 +110,7 @@ impl Zone {
             level: LevelRule::Imposed,
             density: DensityRule::Extrapolated,
             inflow,
+            level_control: None,
         }
     }
 
@@ -146,6 +173,20 @@ impl Zone {
         }
         if self.sign != 1.0 && self.sign != -1.0 {
             return Err(format!("normal sign {} (allowed: +1 or −1)", self.sign));
+        }
+        if let Some(c) = &self.level_control {
+            if self.velocity != VelocityRule::Imposed {
+                return Err("a level control on a zone whose velocity is not imposed".into());
+            }
+            for (name, v) in [
+                ("tau", c.tau),
+                ("filter", c.filter),
+                ("cross_section", c.cross_section),
+            ] {
+                if !(v > 0.0 && v.is_finite()) {
+                    return Err(format!("level control {name} = {v} (allowed: > 0)"));
+                }
+            }
         }
         if self.layers == 0 {
             return Err("0 layers (allowed: at least 1; 8 is the paper's)".into());
