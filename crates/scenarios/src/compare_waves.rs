@@ -5,7 +5,7 @@
 //! elevation. Writes compare/waves.json, compare/waves.md and PNG plots.
 
 use crate::compare::gauge_series;
-use crate::inflow::wave_model;
+use crate::inflow::target_model;
 use crate::plot::{self, Series};
 use crate::scene::{Gauge, Scene};
 use crate::scene_open::WaveSpec;
@@ -62,6 +62,10 @@ pub struct WaveReport {
     /// K_r from the gauge pair nearest L/4 apart upstream of any damping zone.
     pub reflection: Option<(String, String, f64)>,
     pub focus: Option<FocusResult>,
+    /// Focused groups: the highest crest at every elevation gauge against the theory's at
+    /// the same x, upstream to downstream, to show where along the flume the SPH group
+    /// departs from the theory (generation, propagation or focusing).
+    pub track: Vec<FocusResult>,
     pub profiles: Vec<ProfileResult>,
 }
 
@@ -95,7 +99,7 @@ pub fn analyse(run: &Path) -> Result<WaveReport, String> {
         .map(|v| v * v)
         .sum::<f64>()
         .sqrt();
-    let wave = wave_model(inlet, g)
+    let wave = target_model(inlet, g)
         .map_err(|e| e.to_string())?
         .ok_or("compare waves: the inlet makes no wave (still)")?;
     let depth = wave.depth();
@@ -177,35 +181,25 @@ pub fn analyse(run: &Path) -> Result<WaveReport, String> {
             }
         }
         WaveSpec::Focused { focus_x, .. } => {
-            let (name, x) = gauges
+            let mut by_x = gauges.clone();
+            by_x.sort_by(|a, b| a.1.total_cmp(&b.1));
+            for (name, x) in &by_x {
+                let (sim, _) = zeroed(gauge_series(run, name, 1)?);
+                let theory: Vec<(f64, f64)> = sim
+                    .iter()
+                    .map(|p| (p.0, wave.elevation(*x, 0.0, p.0)))
+                    .collect();
+                rep.track.push(crest_against(name, *x, &sim, &theory));
+                plot_pair(&out, name, &sim, &theory, "second-order theory")?;
+            }
+            let f = rep
+                .track
                 .iter()
-                .min_by(|a, b| (a.1 - focus_x).abs().total_cmp(&(b.1 - focus_x).abs()))
+                .min_by(|a, b| (a.x - focus_x).abs().total_cmp(&(b.x - focus_x).abs()))
                 .ok_or("compare waves: no elevation gauge")?
                 .clone();
-            let (sim, _) = zeroed(gauge_series(run, &name, 1)?);
-            let theory: Vec<(f64, f64)> = sim
-                .iter()
-                .map(|p| (p.0, wave.elevation(x, 0.0, p.0)))
-                .collect();
-            let peak = |s: &[(f64, f64)]| {
-                s.iter().copied().fold(
-                    (f64::NAN, f64::NEG_INFINITY),
-                    |m, p| if p.1 > m.1 { p } else { m },
-                )
-            };
-            let (ts, cs) = peak(&sim);
-            let (tt, ct) = peak(&theory);
-            rep.focus = Some(FocusResult {
-                gauge: name.clone(),
-                x,
-                crest_sph: cs,
-                crest_theory: ct,
-                crest_error: cs / ct - 1.0,
-                time_sph: ts,
-                time_theory: tt,
-                time_error: ts - tt,
-            });
-            plot_pair(&out, &name, &sim, &theory, "second-order theory")?;
+            let tt = f.time_theory;
+            rep.focus = Some(f);
             for gauge in &scene.gauges {
                 if let Gauge::Profile { name, x, y, .. } = gauge {
                     if let Some(p) = profile_at_max(
@@ -232,6 +226,28 @@ pub fn analyse(run: &Path) -> Result<WaveReport, String> {
     .map_err(|e| e.to_string())?;
     std::fs::write(out.join("waves.md"), markdown(&rep)).map_err(|e| e.to_string())?;
     Ok(rep)
+}
+
+/// The highest crest of an SPH record against the theory's at the same gauge.
+fn crest_against(name: &str, x: f64, sim: &[(f64, f64)], theory: &[(f64, f64)]) -> FocusResult {
+    let peak = |s: &[(f64, f64)]| {
+        s.iter().copied().fold(
+            (f64::NAN, f64::NEG_INFINITY),
+            |m, p| if p.1 > m.1 { p } else { m },
+        )
+    };
+    let (ts, cs) = peak(sim);
+    let (tt, ct) = peak(theory);
+    FocusResult {
+        gauge: name.to_string(),
+        x,
+        crest_sph: cs,
+        crest_theory: ct,
+        crest_error: cs / ct - 1.0,
+        time_sph: ts,
+        time_theory: tt,
+        time_error: ts - tt,
+    }
 }
 
 fn plot_pair(
@@ -343,6 +359,21 @@ pub fn markdown(r: &WaveReport) -> String {
             "\nFocus gauge {} (x = {} m): crest {:.4} m SPH against {:.4} m theory ({:+.1}%), at t = {:.3} s against {:.3} s ({:+.3} s)\n",
             f.gauge, f.x, f.crest_sph, f.crest_theory, 100.0 * f.crest_error, f.time_sph, f.time_theory, f.time_error
         );
+    }
+    if r.track.len() > 1 {
+        md += "\n| gauge | x (m) | crest SPH (m) | crest theory (m) | error | t SPH (s) | t theory (s) |\n|---|---|---|---|---|---|---|\n";
+        for f in &r.track {
+            md += &format!(
+                "| {} | {:.2} | {:.4} | {:.4} | {:+.1}% | {:.3} | {:.3} |\n",
+                f.gauge,
+                f.x,
+                f.crest_sph,
+                f.crest_theory,
+                100.0 * f.crest_error,
+                f.time_sph,
+                f.time_theory
+            );
+        }
     }
     for p in &r.profiles {
         md += &format!(

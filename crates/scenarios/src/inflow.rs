@@ -59,8 +59,23 @@ fn bad(field: &str, value: impl std::fmt::Display, allowed: impl Into<String>) -
     }
 }
 
-/// The wave model of an inlet (gravity from the scene, so the SPH and the theory agree).
+/// The wave model that drives an inlet (gravity from the scene, so the SPH and the theory
+/// agree), with any focusing correction applied.
 pub fn wave_model(inlet: &Inlet, g: f64) -> Result<Option<Box<dyn WaveModel>>, SceneError> {
+    model_of(inlet, g, true)
+}
+
+/// The wave the inlet aims at: as `wave_model`, without a focusing correction. Comparisons
+/// with theory use this one.
+pub fn target_model(inlet: &Inlet, g: f64) -> Result<Option<Box<dyn WaveModel>>, SceneError> {
+    model_of(inlet, g, false)
+}
+
+fn model_of(
+    inlet: &Inlet,
+    g: f64,
+    corrected: bool,
+) -> Result<Option<Box<dyn WaveModel>>, SceneError> {
     let depth = inlet.still_water_level - inlet.bed;
     let err = |f: &str, e: &dyn std::fmt::Display| bad(f, e, "values the wave model accepts");
     Ok(Some(match &inlet.wave {
@@ -85,6 +100,7 @@ pub fn wave_model(inlet: &Inlet, g: f64) -> Result<Option<Box<dyn WaveModel>>, S
             components,
             focus_x,
             focus_t,
+            correction,
         } => {
             let b = match (case, amplitude, peak_period) {
                 (Some(c), None, None) => {
@@ -121,6 +137,11 @@ pub fn wave_model(inlet: &Inlet, g: f64) -> Result<Option<Box<dyn WaveModel>>, S
                     .order(order(*o))
                     .gravity(g)
                     .focus(*focus_x, *focus_t)
+                    .correction(if corrected {
+                        correction.clone()
+                    } else {
+                        vec![]
+                    })
                     .build()
                     .map_err(|e| err("inlet.wave.focused", &e))?,
             )

@@ -122,6 +122,27 @@ enum StudyCmd {
         #[arg(long)]
         threads: Option<usize>,
     },
+    /// Iterative focusing of a focused-group inlet: runs the scene, corrects each component's
+    /// input amplitude and phase from the crest record at the focus, and repeats; writes the
+    /// corrected scene (scene_focused.json) and a table of each run's crest and timing.
+    Focus {
+        scene: String,
+        /// Particle spacing (m; default: the scene's).
+        #[arg(long)]
+        dp: Option<f64>,
+        /// Corrections after the first run (each costs one run).
+        #[arg(long, default_value_t = 3)]
+        iterations: usize,
+        /// Half-width of the analysis window about the focus time (s); each run goes to
+        /// t_f + window.
+        #[arg(long, default_value_t = 2.5)]
+        window: f64,
+        /// Study directory (default: runs/<scene name>-focus).
+        #[arg(long)]
+        out: Option<PathBuf>,
+        #[arg(long)]
+        threads: Option<usize>,
+    },
     /// One scene at several particle spacings: runtime, particles, peak body force and gauge
     /// maxima, each against the finest run, with a plot of accuracy against runtime.
     Resolution {
@@ -239,6 +260,40 @@ fn main() -> ExitCode {
                         );
                     }
                     println!("wrote {}", run_dir.join("compare").display());
+                    ExitCode::SUCCESS
+                }
+                Err(e) => fail(1, &e),
+            }
+        }
+        Cmd::Study {
+            what:
+                StudyCmd::Focus {
+                    scene,
+                    dp,
+                    iterations,
+                    window,
+                    out,
+                    threads: t,
+                },
+        } => {
+            threads(t);
+            let scene = match builtin::resolve(&scene) {
+                Ok(s) => s,
+                Err(e) => return fail(2, &e.to_string()),
+            };
+            if let Some(d) = dp.filter(|d| !(*d > 0.0 && d.is_finite())) {
+                return fail(2, &format!("--dp: {d} is not a positive spacing (m)"));
+            }
+            let out =
+                out.unwrap_or_else(|| PathBuf::from("runs").join(format!("{}-focus", scene.name)));
+            let o = scenarios::study::focus::Options {
+                dp,
+                iterations,
+                window,
+            };
+            match scenarios::study::focus::study(&scene, &o, &out) {
+                Ok(_) => {
+                    println!("wrote {}", out.join("focus.md").display());
                     ExitCode::SUCCESS
                 }
                 Err(e) => fail(1, &e),

@@ -65,6 +65,11 @@ pub enum WaveSpec {
         focus_x: f64,
         #[serde(default)]
         focus_t: f64,
+        /// Iterative-focusing input correction, nodes [ω (rad/s), gain, phase shift (rad)]
+        /// (`spindrift study focus` writes it); the comparison with theory always uses the
+        /// uncorrected group, the target.
+        #[serde(default, skip_serializing_if = "Vec::is_empty")]
+        correction: Vec<[f64; 3]>,
     },
     /// The paper's time-series input (the `waves` crate's CSV v1), path relative to the
     /// working directory.

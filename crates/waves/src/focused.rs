@@ -50,9 +50,19 @@ pub struct FocusedGroupBuilder {
     focus: [f64; 3],
     focus_phase: f64,
     opts: SpectralOptions,
+    correction: Vec<[f64; 3]>,
 }
 
 impl FocusedGroupBuilder {
+    /// An input correction (iterative focusing): nodes (ω, gain, phase shift) sorted by ω;
+    /// each component's amplitude is multiplied by the gain and its phase shifted, both
+    /// interpolated linearly in ω and held at the end nodes' values outside them. The group
+    /// then no longer focuses in linear theory: it is the input that makes a real (SPH or
+    /// laboratory) flume focus. Empty: none.
+    pub fn correction(mut self, nodes: Vec<[f64; 3]>) -> Self {
+        self.correction = nodes;
+        self
+    }
     /// Spectral bandwidth σ (default [`PAPER_SIGMA`]).
     pub fn sigma(mut self, sigma: f64) -> Self {
         self.sigma = sigma;
@@ -135,13 +145,18 @@ impl FocusedGroupBuilder {
                 "wide enough for a non-empty spectrum",
             ));
         }
+        check_correction(&self.correction)?;
         let comps: Vec<Component> = weights
             .iter()
             .enumerate()
-            .map(|(i, w)| Component {
-                amplitude: a * w / total,
-                omega: (i as f64 + 0.5) * dw,
-                phase: self.focus_phase,
+            .map(|(i, w)| {
+                let omega = (i as f64 + 0.5) * dw;
+                let (gain, shift) = interpolate_correction(&self.correction, omega);
+                Component {
+                    amplitude: a * w / total * gain,
+                    omega,
+                    phase: self.focus_phase + shift,
+                }
             })
             .collect();
         let opts = SpectralOptions {
@@ -160,6 +175,39 @@ impl FocusedGroupBuilder {
             delta_omega: dw,
         })
     }
+}
+
+fn check_correction(nodes: &[[f64; 3]]) -> Result<(), WaveError> {
+    for (i, n) in nodes.iter().enumerate() {
+        positive("correction.omega", n[0])?;
+        positive("correction.gain", n[1])?;
+        finite("correction.phase", n[2])?;
+        if i > 0 && n[0] <= nodes[i - 1][0] {
+            return Err(WaveError::new(
+                "correction.omega",
+                n[0],
+                "increasing from node to node",
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// (gain, phase shift) at ω: linear between nodes, the end values outside, (1, 0) without.
+pub fn interpolate_correction(nodes: &[[f64; 3]], omega: f64) -> (f64, f64) {
+    let (Some(first), Some(last)) = (nodes.first(), nodes.last()) else {
+        return (1.0, 0.0);
+    };
+    if omega <= first[0] {
+        return (first[1], first[2]);
+    }
+    if omega >= last[0] {
+        return (last[1], last[2]);
+    }
+    let j = nodes.partition_point(|n| n[0] <= omega);
+    let (a, b) = (nodes[j - 1], nodes[j]);
+    let f = (omega - a[0]) / (b[0] - a[0]);
+    (a[1] + f * (b[1] - a[1]), a[2] + f * (b[2] - a[2]))
 }
 
 /// A focused wave group (linear or second order). Implements [`WaveModel`].
@@ -192,6 +240,7 @@ impl FocusedGroup {
                 gravity: GRAVITY,
                 ..SpectralOptions::default()
             },
+            correction: vec![],
         }
     }
 
@@ -504,5 +553,49 @@ mod tests {
             .components(0)
             .build()
             .is_err());
+    }
+
+    /// Reference: the definition of the correction. A uniform gain g and a phase shift
+    /// ψ(ω) = ω τ move the linear crest at x_f to t_f + τ with height g A (each component
+    /// a cos(−ω(t − t_f) + ω τ) = a cos(−ω(t − t_f − τ))).
+    #[test]
+    fn correction_scales_and_delays_the_linear_group() {
+        let tau = 0.2;
+        let nodes: Vec<[f64; 3]> = (1..=20)
+            .map(|i| {
+                let w = 0.6 * i as f64;
+                [w, 1.1, w * tau]
+            })
+            .collect();
+        let g = FocusedGroup::builder(0.1, 1.2, 1.0)
+            .order(Order::Linear)
+            .components(64)
+            .correction(nodes)
+            .build()
+            .unwrap();
+        // Components below the first node (0.6 rad/s) or above the last (12) take the end
+        // values: 1.1 and ω τ only where the interpolation reaches, so compare at the band.
+        let crest = g.elevation(0.0, 0.0, tau);
+        assert!((crest - 0.11).abs() < 2e-4, "{crest}");
+        assert!(g.elevation(0.0, 0.0, 0.0) < 0.9 * crest);
+        for bad in [
+            vec![[1.0, 1.0, 0.0], [1.0, 1.0, 0.0]],
+            vec![[1.0, 0.0, 0.0]],
+            vec![[1.0, 1.0, f64::NAN]],
+        ] {
+            assert!(FocusedGroup::builder(0.1, 1.2, 1.0)
+                .correction(bad)
+                .build()
+                .is_err());
+        }
+    }
+
+    #[test]
+    fn correction_interpolates_linearly_and_holds_its_ends() {
+        let n = [[1.0, 1.0, 0.0], [2.0, 2.0, 1.0]];
+        assert_eq!(interpolate_correction(&n, 1.5), (1.5, 0.5));
+        assert_eq!(interpolate_correction(&n, 0.5), (1.0, 0.0));
+        assert_eq!(interpolate_correction(&n, 3.0), (2.0, 1.0));
+        assert_eq!(interpolate_correction(&[], 3.0), (1.0, 0.0));
     }
 }

@@ -5,6 +5,7 @@ pub mod cylinder;
 pub mod cylinder_report;
 pub mod cylinder_table;
 pub mod flume;
+pub mod focus;
 pub mod load_cycle;
 pub mod reference;
 pub mod resolution;
