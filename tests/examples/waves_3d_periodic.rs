@@ -7,7 +7,12 @@
 //! 4h ≤ 0.5 m allows up to 0.0556 m); the 3-D run holds about 30,000 particles for 9 s of
 //! simulated time (hours on two cores).
 //!
-//! cargo run --release -p spindrift-tests --example waves_3d_periodic [DP]
+//! The scenes' h = coefh √d dp is 1.70 dp in 2-D and 2.08 dp in 3-D at the same coefh, and the
+//! wave's loss depends on h/dp (docs/waves.md, "The knobs"), so the 2-D flume also runs with
+//! coefh scaled by √(3/2): the same h as the 3-D run, which is the like-for-like reference.
+//!
+//! cargo run --release -p spindrift-tests --example waves_3d_periodic [DP] [2d]
+//! (`2d`: the two 2-D runs only, a minute.)
 
 use scenarios::compare_waves::analyse;
 use scenarios::scene::{Domain, FluidBlock, Wall};
@@ -61,16 +66,24 @@ fn main() {
     let dp: f64 = std::env::args()
         .nth(1)
         .map_or(0.05, |a| a.parse().expect("DP is a number"));
+    let only_2d = std::env::args().nth(2).as_deref() == Some("2d");
     let mut heights = vec![];
-    for dim in [2, 3] {
+    for (dim, same_h) in [(2, false), (2, true), (3, false)] {
+        if dim == 3 && only_2d {
+            return;
+        }
         let t = std::time::Instant::now();
-        let tag = format!("waves-{dim}d");
-        let (r, dir) = run_scene_dir(&flume(dim, 0.12, dp), Some(dp), None, &tag);
+        let tag = format!("waves-{dim}d{}", if same_h { "-same-h" } else { "" });
+        let mut scene = flume(dim, 0.12, dp);
+        if same_h {
+            scene.physics.coefh *= 1.5f64.sqrt();
+        }
+        let (r, dir) = run_scene_dir(&scene, Some(dp), None, &tag);
         assert!(r.instability.is_none(), "{:?}", r.instability);
         let rep = analyse(&dir).expect("analysis");
         let g = &rep.regular[0];
         println!(
-            "{dim}-D: H = {:.4} m over {} waves, T = {:.4} s, {:.0} s wall",
+            "{tag}: H = {:.4} m over {} waves, T = {:.4} s, {:.0} s wall",
             g.height,
             g.waves,
             g.period,
@@ -78,7 +91,12 @@ fn main() {
         );
         heights.push(g.height);
     }
-    let diff = heights[1] / heights[0] - 1.0;
-    println!("3-D against 2-D: {:+.2}% (tolerance 3%)", 100.0 * diff);
+    let plain = heights[2] / heights[0] - 1.0;
+    let diff = heights[2] / heights[1] - 1.0;
+    println!("3-D against 2-D at the same coefh: {:+.2}%", 100.0 * plain);
+    println!(
+        "3-D against 2-D at the same h: {:+.2}% (tolerance 3%)",
+        100.0 * diff
+    );
     std::process::exit(if diff.abs() <= 0.03 { 0 } else { 1 });
 }
