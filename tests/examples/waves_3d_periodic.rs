@@ -34,10 +34,21 @@ fn flume(dim: u32, height: f64, dp: f64) -> scenarios::scene::Scene {
     let FluidBlock::Box { max, .. } = &mut s.fluid[0];
     max[0] = end;
     max[1] = width;
-    let Wall::Box { max, .. } = &mut s.walls[0] else {
+    // The bed must hold the lowest particles' whole support (2h), or water leaks through it:
+    // the first 3-D run here, on the 2-D scene's 0.15 m bed (2h = 0.23 m in 3-D at dp =
+    // 0.0556 m), lost 24% of its water through the bed in 9 s. All three runs get the bed
+    // of the 3-D h, the largest.
+    let h = s.physics.coefh * 3f64.sqrt() * dp;
+    let thickness = ((2.0 * h / dp) - 1e-9).ceil() * dp;
+    let Wall::Box { min, max, .. } = &mut s.walls[0] else {
         unreachable!("the flume's bed is a box")
     };
     max[1] = width;
+    min[2] = min[2].min(-thickness);
+    let low = min[2];
+    if let Some(d) = s.domain.as_mut() {
+        d.min[2] = d.min[2].min(low - 2.0 * dp);
+    }
     s.damping[0].x0 = 2.8;
     s.damping[0].x1 = end;
     s.gauges.retain(|g| g.name() == "eta_1L");

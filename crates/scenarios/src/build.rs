@@ -53,7 +53,7 @@ pub fn build(scene: &Scene, dp: Option<f64>) -> Result<Built, crate::validate::S
         Some(r) => r * dp,
         None => ph.coefh * (dim.n() as f64).sqrt() * dp,
     };
-    let gabs = ph.gravity.iter().map(|v| v * v).sum::<f64>().sqrt();
+    let gabs = ph.g_abs();
     let h_ref = ph.h_ref.unwrap_or_else(|| Built::fluid_height(&g, dp));
     let c0 = ph.c0.unwrap_or(ph.coefsound * (gabs * h_ref).sqrt());
     let eos = match ph.eos {

@@ -92,13 +92,7 @@ pub fn analyse(run: &Path) -> Result<WaveReport, String> {
         .inlet
         .as_ref()
         .ok_or("compare waves: the scene has no inlet")?;
-    let g = scene
-        .physics
-        .gravity
-        .iter()
-        .map(|v| v * v)
-        .sum::<f64>()
-        .sqrt();
+    let g = scene.physics.g_abs();
     let wave = target_model(inlet, g)
         .map_err(|e| e.to_string())?
         .ok_or("compare waves: the inlet makes no wave (still)")?;

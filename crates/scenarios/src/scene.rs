@@ -118,6 +118,13 @@ pub struct Physics {
     pub dt_min_ratio: f64,
 }
 
+impl Physics {
+    /// |g| (m/s²), what the wave models take.
+    pub fn g_abs(&self) -> f64 {
+        self.gravity.iter().map(|v| v * v).sum::<f64>().sqrt()
+    }
+}
+
 impl Default for Physics {
     fn default() -> Self {
         Self {

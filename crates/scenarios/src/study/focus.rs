@@ -150,13 +150,7 @@ fn correction_of(scene: &Scene) -> &[[f64; 3]] {
 /// The scene with its correction updated from the run in `dir`.
 fn corrected(scene: &Scene, dir: &Path, gauge: &str, window: [f64; 2]) -> Result<Scene, String> {
     let inlet = scene.inlet.as_ref().expect("checked");
-    let g = scene
-        .physics
-        .gravity
-        .iter()
-        .map(|v| v * v)
-        .sum::<f64>()
-        .sqrt();
+    let g = scene.physics.g_abs();
     let target = target_model(inlet, g)
         .map_err(|e| e.to_string())?
         .expect("a focused group");
