@@ -14,6 +14,19 @@ use serde::Serialize;
 use std::path::Path;
 use waves::{dispersion, WaveModel};
 
+/// A volume gauge's mean depth over whole waves against its reading at t = 0.
+#[derive(Clone, Debug, Default, Serialize)]
+pub struct LevelResult {
+    pub gauge: String,
+    pub x_min: f64,
+    pub x_max: f64,
+    /// Analysis window (s): from the front's passage over the strip, whole periods.
+    pub t0: f64,
+    pub t1: f64,
+    /// Mean depth over the window minus the depth at t = 0 (m).
+    pub drift: f64,
+}
+
 #[derive(Clone, Debug, Default, Serialize)]
 pub struct GaugeResult {
     pub gauge: String,
@@ -59,6 +72,8 @@ pub struct WaveReport {
     pub scene: String,
     pub dp: f64,
     pub regular: Vec<GaugeResult>,
+    /// Regular waves: the volume gauges' mean level.
+    pub levels: Vec<LevelResult>,
     /// K_r from the gauge pair nearest L/4 apart upstream of any damping zone.
     pub reflection: Option<(String, String, f64)>,
     pub focus: Option<FocusResult>,
@@ -115,6 +130,29 @@ pub fn analyse(run: &Path) -> Result<WaveReport, String> {
             let k = dispersion::wavenumber_from_period(*period, depth, g);
             let cg = dispersion::group_speed(k, depth, g);
             let omega = std::f64::consts::TAU / period;
+            for g in &scene.gauges {
+                if let Gauge::Volume { name, x_min, x_max } = g {
+                    let (sim, _) = zeroed(gauge_series(run, name, 1)?);
+                    let t_end = sim.last().map_or(0.0, |p| p.0);
+                    let t0 = inlet.ramp + (x_max - inlet.x) / cg + period;
+                    let t1 = t0 + ((t_end - t0) / period).floor() * period;
+                    let inside: Vec<f64> = sim
+                        .iter()
+                        .filter(|p| p.0 >= t0 && p.0 < t1)
+                        .map(|p| p.1)
+                        .collect();
+                    if !inside.is_empty() {
+                        rep.levels.push(LevelResult {
+                            gauge: name.clone(),
+                            x_min: *x_min,
+                            x_max: *x_max,
+                            t0,
+                            t1,
+                            drift: inside.iter().sum::<f64>() / inside.len() as f64,
+                        });
+                    }
+                }
+            }
             let mut zeroed_all = vec![];
             for (name, x) in &gauges {
                 let (sim, _) = zeroed(gauge_series(run, name, 1)?);
@@ -341,6 +379,17 @@ pub fn markdown(r: &WaveReport) -> String {
                 1000.0 * g.mean_drift
             );
         }
+    }
+    for l in &r.levels {
+        md += &format!(
+            "\nMean level from the water volume over x = {:.2}–{:.2} m ({}), {:.1}–{:.1} s: {:+.2} mm\n",
+            l.x_min,
+            l.x_max,
+            l.gauge,
+            l.t0,
+            l.t1,
+            1000.0 * l.drift
+        );
     }
     if let Some((a, b, k)) = &r.reflection {
         md += &format!(

@@ -11,6 +11,7 @@ pub fn header(g: &Gauge) -> &'static str {
         Gauge::Velocity { .. } => "time_s,u_m_s,v_m_s,w_m_s",
         Gauge::Elevation { .. } => "time_s,elevation_m",
         Gauge::Front { .. } => "time_s,front_x_m",
+        Gauge::Volume { .. } => "time_s,mean_depth_m",
         Gauge::Profile { .. } => crate::profiles::HEADER,
     }
 }
@@ -38,6 +39,20 @@ pub fn sample(g: &Gauge, model: &Model, grid: &Grid, p: &Particles) -> Vec<f64> 
                 .map(|i| p.pos[i][0])
                 .fold(f64::NEG_INFINITY, f64::max);
             vec![x + 0.5 * model.dp]
+        }
+        Gauge::Volume { x_min, x_max, .. } => {
+            let volume: f64 = (0..p.len())
+                .filter(|&i| {
+                    p.kind[i] == Kind::Fluid && p.pos[i][0] >= *x_min && p.pos[i][0] < *x_max
+                })
+                .map(|i| model.mass / p.rho[i] as f64)
+                .sum();
+            let width = if model.dim.n() == 3 {
+                model.domain.max[1] - model.domain.min[1]
+            } else {
+                1.0
+            };
+            vec![volume / ((x_max - x_min) * width)]
         }
         Gauge::Profile { .. } => vec![],
     }

@@ -242,6 +242,16 @@ pub enum Gauge {
         z_min: f64,
         z_max: f64,
     },
+    /// The mean water depth between x_min and x_max from the fluid's volume, Σ m/ρ over the
+    /// fluid in the strip divided by its length (and by the domain's width in 3-D). Unlike an
+    /// elevation gauge it does not depend on how the surface particles lie, so it measures
+    /// the mean level a surface gauge cannot resolve; over one wavelength a progressive wave
+    /// leaves it constant.
+    Volume {
+        name: String,
+        x_min: f64,
+        x_max: f64,
+    },
     /// The leading edge of the fluid: the largest x of fluid particles below z_max (a surge
     /// front), plus dp/2.
     Front { name: String, z_max: f64 },
@@ -271,6 +281,7 @@ impl Gauge {
             | Gauge::Velocity { name, .. }
             | Gauge::Elevation { name, .. }
             | Gauge::Front { name, .. }
+            | Gauge::Volume { name, .. }
             | Gauge::Profile { name, .. } => name,
         }
     }

@@ -267,6 +267,14 @@ pub fn validate(s: &Scene) -> Result<(), SceneError> {
                 &format!("greater than z_min = {z_min}"),
             )?;
         }
+        if let Gauge::Volume { x_min, x_max, .. } = g {
+            range(
+                format!("gauges[{i}].volume.x_max"),
+                *x_max,
+                x_max > x_min,
+                &format!("greater than x_min = {x_min}"),
+            )?;
+        }
     }
     let o = &s.output;
     range(
