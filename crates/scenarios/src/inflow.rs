@@ -92,65 +92,81 @@ fn model_of(
                 .map_err(|e| err("inlet.wave.regular", &e))?
                 .with_order(order(*o)),
         ),
-        WaveSpec::Focused {
-            case,
-            amplitude,
-            peak_period,
-            order: o,
-            components,
-            focus_x,
-            focus_t,
-            correction,
-        } => {
-            let b = match (case, amplitude, peak_period) {
-                (Some(c), None, None) => {
-                    let pc = PaperCase::from_name(c).ok_or_else(|| {
-                        bad(
-                            "inlet.wave.focused.case",
-                            c,
-                            "T12NB3, T12BR1, T12BR2, T14NB3, T14BR1 or T14BR2",
-                        )
-                    })?;
-                    if (depth - PaperCase::DEPTH).abs() > 1e-9 {
-                        return Err(bad(
-                            "inlet.still_water_level",
-                            inlet.still_water_level,
-                            format!(
-                                "bed + {} m: the paper cases are for 1 m depth",
-                                PaperCase::DEPTH
-                            ),
-                        ));
-                    }
-                    pc.group()
-                }
-                (None, Some(a), Some(tp)) => FocusedGroup::builder(*a, *tp, depth),
-                _ => {
-                    return Err(bad(
-                        "inlet.wave.focused",
-                        "case/amplitude/peak_period",
-                        "either `case` alone or both `amplitude` and `peak_period`",
-                    ))
-                }
-            };
-            Box::new(
-                b.components(*components)
-                    .order(order(*o))
-                    .gravity(g)
-                    .focus(*focus_x, *focus_t)
-                    .correction(if corrected {
-                        correction.clone()
-                    } else {
-                        vec![]
-                    })
-                    .build()
-                    .map_err(|e| err("inlet.wave.focused", &e))?,
-            )
+        WaveSpec::Focused { .. } => {
+            Box::new(focused_group(inlet, g, corrected)?.expect("the wave is a focused group"))
         }
         WaveSpec::TimeSeries { path } => Box::new(
             TimeSeriesWave::from_path(path, depth)
                 .map_err(|e| err("inlet.wave.time_series.path", &e))?,
         ),
     }))
+}
+
+/// The focused group of an inlet (None when its wave is another kind), with or without its
+/// focusing correction.
+pub fn focused_group(
+    inlet: &Inlet,
+    g: f64,
+    corrected: bool,
+) -> Result<Option<FocusedGroup>, SceneError> {
+    let depth = inlet.still_water_level - inlet.bed;
+    let err = |f: &str, e: &dyn std::fmt::Display| bad(f, e, "values the wave model accepts");
+    let WaveSpec::Focused {
+        case,
+        amplitude,
+        peak_period,
+        order: o,
+        components,
+        focus_x,
+        focus_t,
+        correction,
+    } = &inlet.wave
+    else {
+        return Ok(None);
+    };
+    let b = match (case, amplitude, peak_period) {
+        (Some(c), None, None) => {
+            let pc = PaperCase::from_name(c).ok_or_else(|| {
+                bad(
+                    "inlet.wave.focused.case",
+                    c,
+                    "T12NB3, T12BR1, T12BR2, T14NB3, T14BR1 or T14BR2",
+                )
+            })?;
+            if (depth - PaperCase::DEPTH).abs() > 1e-9 {
+                return Err(bad(
+                    "inlet.still_water_level",
+                    inlet.still_water_level,
+                    format!(
+                        "bed + {} m: the paper cases are for 1 m depth",
+                        PaperCase::DEPTH
+                    ),
+                ));
+            }
+            pc.group()
+        }
+        (None, Some(a), Some(tp)) => FocusedGroup::builder(*a, *tp, depth),
+        _ => {
+            return Err(bad(
+                "inlet.wave.focused",
+                "case/amplitude/peak_period",
+                "either `case` alone or both `amplitude` and `peak_period`",
+            ))
+        }
+    };
+    Ok(Some(
+        b.components(*components)
+            .order(order(*o))
+            .gravity(g)
+            .focus(*focus_x, *focus_t)
+            .correction(if corrected {
+                correction.clone()
+            } else {
+                vec![]
+            })
+            .build()
+            .map_err(|e| err("inlet.wave.focused", &e))?,
+    ))
 }
 
 /// The mean volume flux per unit width a periodic wave pushes through an inlet at x (the

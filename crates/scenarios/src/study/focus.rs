@@ -14,7 +14,7 @@
 use crate::build::build;
 use crate::compare::gauge_series;
 use crate::compare_waves::{analyse, FocusResult};
-use crate::inflow::target_model;
+use crate::inflow::{focused_group, target_model};
 use crate::runner::{run, RunOptions};
 use crate::scene::{Gauge, Scene};
 use crate::scene_open::WaveSpec;
@@ -169,7 +169,7 @@ fn corrected(scene: &Scene, dir: &Path, gauge: &str, window: [f64; 2]) -> Result
         .iter()
         .map(|p| (p.0, target.elevation(x, 0.0, p.0)))
         .collect();
-    let omegas = component_omegas(scene);
+    let omegas = component_omegas(scene)?;
     let old = correction_of(scene);
     let nodes = update(old, &omegas, &sim, &tgt, window);
     let mut next = scene.clone();
@@ -179,28 +179,18 @@ fn corrected(scene: &Scene, dir: &Path, gauge: &str, window: [f64; 2]) -> Result
     Ok(next)
 }
 
-/// The component frequencies of the scene's group (the bin centres, as `waves` makes them).
-fn component_omegas(scene: &Scene) -> Vec<f64> {
+/// The component frequencies of the scene's group.
+fn component_omegas(scene: &Scene) -> Result<Vec<f64>, String> {
     let inlet = scene.inlet.as_ref().expect("checked");
-    match &inlet.wave {
-        WaveSpec::Focused {
-            case,
-            peak_period,
-            components,
-            ..
-        } => {
-            let tp = peak_period
-                .or_else(|| {
-                    case.as_deref()
-                        .and_then(waves::PaperCase::from_name)
-                        .map(|c| c.peak_period())
-                })
-                .unwrap_or(1.0);
-            let dw = 2.0 * std::f64::consts::TAU / tp / *components as f64;
-            (0..*components).map(|i| (i as f64 + 0.5) * dw).collect()
-        }
-        _ => vec![],
-    }
+    let group = focused_group(inlet, scene.physics.g_abs(), false)
+        .map_err(|e| e.to_string())?
+        .expect("checked: a focused group");
+    Ok(group
+        .spectral()
+        .components()
+        .iter()
+        .map(|c| c.omega)
+        .collect())
 }
 
 /// New correction nodes at the in-band component frequencies: the old correction there,
