@@ -11,8 +11,11 @@
 //! wave's loss depends on h/dp (docs/waves.md, "The knobs"), so the 2-D flume also runs with
 //! coefh scaled by √(3/2): the same h as the 3-D run, which is the like-for-like reference.
 //!
-//! cargo run --release -p spindrift-tests --example waves_3d_periodic [DP] [2d]
-//! (`2d`: the two 2-D runs only, a minute.)
+//! cargo run --release -p spindrift-tests --example waves_3d_periodic [DP] [2d | write DIR]
+//! (`2d`: the two 2-D runs only, a minute. `write DIR`: write the three scenes at DP to DIR,
+//! with checkpoints every 0.5 s, and run nothing, so that a long 3-D run can go through
+//! `spindrift run DIR/waves-3d.json` and continue with `--resume` after an interruption;
+//! `spindrift compare waves RUN` then gives each H at L.)
 
 use scenarios::compare_waves::analyse;
 use scenarios::scene::{Domain, FluidBlock, Wall};
@@ -78,6 +81,8 @@ fn main() {
         .nth(1)
         .map_or(0.05, |a| a.parse().expect("DP is a number"));
     let only_2d = std::env::args().nth(2).as_deref() == Some("2d");
+    let write_to = (std::env::args().nth(2).as_deref() == Some("write"))
+        .then(|| std::path::PathBuf::from(std::env::args().nth(3).expect("write DIR")));
     let mut heights = vec![];
     for (dim, same_h) in [(2, false), (2, true), (3, false)] {
         if dim == 3 && only_2d {
@@ -88,6 +93,17 @@ fn main() {
         let mut scene = flume(dim, 0.12, dp);
         if same_h {
             scene.physics.coefh *= 1.5f64.sqrt();
+        }
+        if let Some(dir) = &write_to {
+            scene.dp = dp;
+            scene.name = tag.clone();
+            scene.output.checkpoint_interval = 0.5;
+            std::fs::create_dir_all(dir).expect("DIR");
+            let path = dir.join(format!("{tag}.json"));
+            let text = serde_json::to_string_pretty(&scene).expect("scenes serialise");
+            std::fs::write(&path, text).expect("the scene is written");
+            println!("wrote {}", path.display());
+            continue;
         }
         let (r, dir) = run_scene_dir(&scene, Some(dp), None, &tag);
         assert!(r.instability.is_none(), "{:?}", r.instability);
@@ -101,6 +117,9 @@ fn main() {
             t.elapsed().as_secs_f64()
         );
         heights.push(g.height);
+    }
+    if write_to.is_some() {
+        return;
     }
     let plain = heights[2] / heights[0] - 1.0;
     let diff = heights[2] / heights[1] - 1.0;

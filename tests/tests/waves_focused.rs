@@ -42,6 +42,7 @@ fn focused_group_convergence_and_iterative_focusing() {
         dp: Some(0.05),
         iterations: 2,
         window: 2.5,
+        relax: 1.0,
     };
     let its = study(&scene, &o, &out).expect("the focus study runs");
     print!(

@@ -113,6 +113,11 @@ enum StudyCmd {
         /// second-order group.
         #[arg(long)]
         timeseries: Option<String>,
+        /// Focus each case's group first with this many corrections (`study focus` on the
+        /// case's fixed flume at the same knobs, under <out>/focus-<case>/, reused when it
+        /// is there), and run the models with the correction; 0: the plain group.
+        #[arg(long, default_value_t = 0)]
+        focus: usize,
         /// Study directory (default: runs/cylinder-study).
         #[arg(long)]
         out: Option<PathBuf>,
@@ -137,6 +142,10 @@ enum StudyCmd {
         /// t_f + window.
         #[arg(long, default_value_t = 2.5)]
         window: f64,
+        /// Fraction of each measured correction applied (0 < relax <= 1; below 1 steadier
+        /// where the full step overshoots).
+        #[arg(long, default_value_t = 1.0)]
+        relax: f64,
         /// Study directory (default: runs/<scene name>-focus).
         #[arg(long)]
         out: Option<PathBuf>,
@@ -272,6 +281,7 @@ fn main() -> ExitCode {
                     dp,
                     iterations,
                     window,
+                    relax,
                     out,
                     threads: t,
                 },
@@ -290,6 +300,7 @@ fn main() -> ExitCode {
                 dp,
                 iterations,
                 window,
+                relax,
             };
             match scenarios::study::focus::study(&scene, &o, &out) {
                 Ok(_) => {
@@ -340,6 +351,7 @@ fn main() -> ExitCode {
                     after,
                     coefsound,
                     timeseries,
+                    focus,
                     out,
                     report_only,
                     threads: t,
@@ -362,7 +374,7 @@ fn main() -> ExitCode {
             base.dp = dp;
             base.timeseries = timeseries;
             let out = out.unwrap_or_else(|| PathBuf::from("runs/cylinder-study"));
-            match cylinder::study(&base, &cases, &models, &out, report_only) {
+            match cylinder::study(&base, &cases, &models, &out, report_only, focus) {
                 Ok(rows) => {
                     print!("{}", scenarios::study::cylinder_table::markdown(&rows));
                     println!("wrote {}", out.join("cylinder.md").display());

@@ -234,10 +234,16 @@ pub fn study(
     models: &[CylinderModel],
     out: &Path,
     report_only: bool,
+    focus: usize,
 ) -> Result<Vec<CaseResult>, String> {
     std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
+    if focus > 0 && base.timeseries.is_some() {
+        return Err(
+            "--focus: not with --timeseries (focusing corrects the group's components)".into(),
+        );
+    }
     // Every scene is checked before the first run starts, so a bad knob costs nothing.
-    let flumes: Vec<Flume> = cases
+    let mut flumes: Vec<Flume> = cases
         .iter()
         .flat_map(|&case| {
             models.iter().map(move |&model| Flume {
@@ -249,6 +255,21 @@ pub fn study(
         .collect();
     for f in &flumes {
         f.scene().map_err(|e| e.to_string())?;
+    }
+    if focus > 0 {
+        for f in &mut flumes {
+            f.correction = if report_only {
+                super::cylinder_focus::earlier_for(f, out).ok_or_else(|| {
+                    format!(
+                        "--report-only --focus: no focusing of {} in {}",
+                        f.case.name(),
+                        super::cylinder_focus::dir(f, out).display()
+                    )
+                })?
+            } else {
+                super::cylinder_focus::correction(f, focus, out)?
+            };
+        }
     }
     let mut rows = vec![];
     for f in &flumes {

@@ -54,6 +54,9 @@ pub struct Flume {
     /// time) instead of the second-order group, as the paper drove it from its external
     /// model. The references stay the case's second-order group.
     pub timeseries: Option<String>,
+    /// Iterative-focusing correction of the group's components, [ω, gain, phase] nodes, as
+    /// `spindrift study focus` writes them for this flume (empty: the plain group).
+    pub correction: Vec<[f64; 3]>,
 }
 
 impl Flume {
@@ -69,6 +72,7 @@ impl Flume {
             coefsound: None,
             dp: None,
             timeseries: None,
+            correction: vec![],
         }
     }
 
@@ -80,9 +84,19 @@ impl Flume {
         1.0 + 1.5 + 1.5 * inlet_x.abs()
     }
 
-    /// A short name for the run directory: `t14br2-fixed`.
+    /// A short name for the run directory: `t14br2-fixed`, `t14br2-fixed-focused` with a
+    /// focusing correction.
     pub fn run_name(&self) -> String {
-        format!("{}-{}", self.case.name().to_lowercase(), self.model.name())
+        let focused = if self.correction.is_empty() {
+            ""
+        } else {
+            "-focused"
+        };
+        format!(
+            "{}-{}{focused}",
+            self.case.name().to_lowercase(),
+            self.model.name()
+        )
     }
 
     /// The scene, validated.
@@ -166,6 +180,17 @@ impl Flume {
         let wave = &mut v["inlet"]["wave"]["focused"];
         wave["case"] = Value::from(self.case.name());
         wave["focus_t"] = Value::from(self.lead);
+        if !self.correction.is_empty() {
+            if self.timeseries.is_some() {
+                return Err(SceneError::Range {
+                    field: "correction (--corrections)".into(),
+                    value: format!("{} nodes", self.correction.len()),
+                    allowed: "none with --timeseries (a correction adjusts the group's components)"
+                        .into(),
+                });
+            }
+            wave["correction"] = serde_json::json!(self.correction);
+        }
         if let Some(path) = &self.timeseries {
             v["inlet"]["wave"] = serde_json::json!({ "time_series": { "path": path } });
         }
@@ -271,5 +296,22 @@ mod tests {
         f.inlet_x = 0.0;
         let e = f.scene().unwrap_err().to_string();
         assert!(e.contains("inlet_x") && e.contains("0"), "{e}");
+    }
+
+    #[test]
+    fn a_correction_reaches_the_inlet_and_names_the_run() {
+        let mut f = Flume::paper(PaperCase::T12NB3, CylinderModel::Fixed);
+        assert_eq!(f.run_name(), "t12nb3-fixed");
+        f.correction = vec![[4.0, 1.2, 0.1], [6.0, 1.5, 0.3]];
+        assert_eq!(f.run_name(), "t12nb3-fixed-focused");
+        let s = f.scene().unwrap();
+        match &s.inlet.as_ref().unwrap().wave {
+            WaveSpec::Focused { correction, .. } => assert_eq!(correction, &f.correction),
+            w => panic!("{w:?}"),
+        }
+        // A time series has no components to correct.
+        f.timeseries = Some("inflow.csv".into());
+        let e = f.scene().unwrap_err().to_string();
+        assert!(e.contains("correction") && e.contains("timeseries"), "{e}");
     }
 }

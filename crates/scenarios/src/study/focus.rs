@@ -44,6 +44,10 @@ pub struct Options {
     pub dp: Option<f64>,
     pub iterations: usize,
     pub window: f64,
+    /// Fraction of the measured correction applied each iteration (0 < relax ≤ 1): 1 takes
+    /// the whole ratio, which overshoots where the flume's response to a component depends
+    /// on the others (steep groups); less converges slower but steadier.
+    pub relax: f64,
 }
 
 /// Runs the scene `iterations + 1` times under `out/iter_<k>/`, correcting its input after
@@ -55,6 +59,12 @@ pub fn study(scene: &Scene, o: &Options, out: &Path) -> Result<Vec<Iteration>, S
         }) => (*focus_x, *focus_t),
         _ => return Err("study focus: the scene's inlet must make a focused group".into()),
     };
+    if !(o.relax > 0.0 && o.relax <= 1.0) {
+        return Err(format!(
+            "--relax: {} is not allowed; allowed: 0 < relax ≤ 1",
+            o.relax
+        ));
+    }
     if !(o.window > 0.0 && o.window.is_finite()) {
         return Err(format!("--window: {} s (allowed: > 0)", o.window));
     }
@@ -107,7 +117,7 @@ pub fn study(scene: &Scene, o: &Options, out: &Path) -> Result<Vec<Iteration>, S
             100.0 * it.focus.crest_error,
             it.focus.time_error
         );
-        let next = corrected(&current, &dir, &gauge, [t0, focus_t + o.window])?;
+        let next = corrected(&current, &dir, &gauge, [t0, focus_t + o.window], o.relax)?;
         done.push((it, current));
         current = next;
     }
@@ -120,7 +130,10 @@ pub fn study(scene: &Scene, o: &Options, out: &Path) -> Result<Vec<Iteration>, S
                 .total_cmp(&b.0.focus.crest_error.abs())
         })
         .expect("at least one run");
-    let json = serde_json::to_string_pretty(&best.1).expect("a scene serialises");
+    // The correction holds only at the dp it was measured at, so the scene carries that dp.
+    let mut best_scene = best.1.clone();
+    best_scene.dp = o.dp.unwrap_or(scene.dp);
+    let json = serde_json::to_string_pretty(&best_scene).expect("a scene serialises");
     std::fs::write(out.join("scene_focused.json"), json).map_err(|e| e.to_string())?;
     let best = best.0.index;
     let its: Vec<Iteration> = done.into_iter().map(|d| d.0).collect();
@@ -148,7 +161,13 @@ fn correction_of(scene: &Scene) -> &[[f64; 3]] {
 }
 
 /// The scene with its correction updated from the run in `dir`.
-fn corrected(scene: &Scene, dir: &Path, gauge: &str, window: [f64; 2]) -> Result<Scene, String> {
+fn corrected(
+    scene: &Scene,
+    dir: &Path,
+    gauge: &str,
+    window: [f64; 2],
+    relax: f64,
+) -> Result<Scene, String> {
     let inlet = scene.inlet.as_ref().expect("checked");
     let g = scene.physics.g_abs();
     let target = target_model(inlet, g)
@@ -171,7 +190,7 @@ fn corrected(scene: &Scene, dir: &Path, gauge: &str, window: [f64; 2]) -> Result
         .collect();
     let omegas = component_omegas(scene)?;
     let old = correction_of(scene);
-    let nodes = update(old, &omegas, &sim, &tgt, window);
+    let nodes = update(old, &omegas, &sim, &tgt, window, relax);
     let mut next = scene.clone();
     if let Some(WaveSpec::Focused { correction, .. }) = next.inlet.as_mut().map(|i| &mut i.wave) {
         *correction = nodes;
@@ -194,13 +213,14 @@ fn component_omegas(scene: &Scene) -> Result<Vec<f64>, String> {
 }
 
 /// New correction nodes at the in-band component frequencies: the old correction there,
-/// divided by the measured transfer H = SPH / target.
+/// divided by the measured transfer H = SPH / target raised to `relax`.
 pub fn update(
     old: &[[f64; 3]],
     omegas: &[f64],
     sim: &[(f64, f64)],
     target: &[(f64, f64)],
     window: [f64; 2],
+    relax: f64,
 ) -> Vec<[f64; 3]> {
     let s: Vec<[f64; 2]> = omegas.iter().map(|&w| transform(sim, w, window)).collect();
     let t: Vec<[f64; 2]> = omegas
@@ -221,8 +241,8 @@ pub fn update(
             (s[i][1] * t[i][0] - s[i][0] * t[i][1]) / d,
         ];
         let (g0, p0) = waves::focused::interpolate_correction(old, w);
-        let gain = (g0 / mag(h)).clamp(GAIN_LIMITS[0], GAIN_LIMITS[1]);
-        nodes.push([w, gain, p0 - h[1].atan2(h[0])]);
+        let gain = (g0 / mag(h).powf(relax)).clamp(GAIN_LIMITS[0], GAIN_LIMITS[1]);
+        nodes.push([w, gain, p0 - relax * h[1].atan2(h[0])]);
     }
     nodes
 }
@@ -307,7 +327,7 @@ mod tests {
         let omegas: Vec<f64> = (0..64)
             .map(|i| (i as f64 + 0.5) * 2.0 * std::f64::consts::TAU / 1.2 / 64.0)
             .collect();
-        let nodes = update(&[], &omegas, &sim, &target, [2.0, 10.0]);
+        let nodes = update(&[], &omegas, &sim, &target, [2.0, 10.0], 1.0);
         assert!(nodes.len() > 10, "{}", nodes.len());
         // The record lags: its input must lead, φ ← φ − ω τ. The window weighs the delayed
         // group a little less on its late side, so one update recovers 0.044 of the 0.05 s
@@ -318,9 +338,15 @@ mod tests {
             assert!((n[2] + n[0] * 0.05).abs() < 0.03, "{n:?}");
         }
         // Applying it makes the target again: the second update is the identity.
-        let again = update(&nodes, &omegas, &target, &target, [2.0, 10.0]);
+        let again = update(&nodes, &omegas, &target, &target, [2.0, 10.0], 1.0);
         for (a, b) in again.iter().zip(&nodes) {
             assert!((a[1] - b[1]).abs() < 1e-9 && (a[2] - b[2]).abs() < 1e-9);
+        }
+        // A relaxed step takes that fraction of the log-gain and of the phase.
+        let half = update(&[], &omegas, &sim, &target, [2.0, 10.0], 0.5);
+        for (h, n) in half.iter().zip(&nodes) {
+            assert!((h[1] - n[1].sqrt()).abs() < 1e-9, "{h:?} {n:?}");
+            assert!((h[2] - 0.5 * n[2]).abs() < 1e-9, "{h:?} {n:?}");
         }
     }
 
@@ -333,7 +359,7 @@ mod tests {
             })
             .collect();
         let t: Vec<(f64, f64)> = s.iter().map(|p| (p.0, 100.0 * p.1)).collect();
-        let nodes = update(&[], &[5.0], &s, &t, [0.0, 8.0]);
+        let nodes = update(&[], &[5.0], &s, &t, [0.0, 8.0], 1.0);
         assert_eq!(nodes[0][1], GAIN_LIMITS[1]);
     }
 }

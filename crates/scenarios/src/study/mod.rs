@@ -2,6 +2,7 @@
 //! the paper's cylinder cases; force spectra).
 
 pub mod cylinder;
+pub mod cylinder_focus;
 pub mod cylinder_report;
 pub mod cylinder_table;
 pub mod flume;
