@@ -14,9 +14,10 @@
 //! same for the SPH flume (spectral gain and phase per component, docs/waves.md). Two
 //! corrections at dp = 0.05 m, and the tolerances on the best run: crest within 5%
 //! and crest time within 0.05 s of the target (measured −3.1% and −0.04 s), and the u profile
-//! at the crest within 10% RMS of the theory's (measured 3.7%; the largest pointwise
-//! difference, 12%, is at the top point, in the kernel's reach of the surface). The target
-//! is the uncorrected group, so the correction cannot tune the reference.
+//! at the crest within 10% of the theory's u_max at every point and in RMS (measured 5.6%
+//! and 3.2%, the largest difference next to the bed; the profile gauge's corrected
+//! interpolation reads the top point under the crest, where a Shepard average read 12% low).
+//! The target is the uncorrected group, so the correction cannot tune the reference.
 
 use scenarios::compare_waves::analyse;
 use scenarios::study::focus::{study, Options};
@@ -75,4 +76,5 @@ fn focused_group_convergence_and_iterative_focusing() {
         100.0 * p.rms_error
     );
     assert!(p.rms_error < 0.10, "{p:?}");
+    assert!(p.max_error < 0.10, "{p:?}");
 }

@@ -48,7 +48,7 @@ fn reduced(height: f64, level_control: bool) -> scenarios::scene::Scene {
     });
     if level_control {
         inlet_mut(&mut s).level_control = Some(scenarios::scene_open::LevelControlSpec {
-            tau: 2.0,
+            tau: 1.0,
             filter: 1.2,
         });
     }
@@ -104,18 +104,22 @@ fn regular_wave_h012_height_period_and_level() {
     check(0.12, 0.15, 3e-3, "regular-h012");
 }
 
-/// The mean-level bound (1 mm) checked with an instrument that can resolve it: the
-/// water's volume over the first wavelength (the surface gauges read 5–9 mm high once the
-/// surface particles are disordered, docs/waves.md), in the steep wave's flume with the
-/// inlet's level control returning the water the inlet plane lets out. Reference: mass
-/// conservation, still water's depth. Measured over 5.0–8.6 s: −1.48 mm with the control,
-/// −6.54 mm without it (the H = 0.12 m test above, same flume). So the 1 mm is not
-/// met in this 9 s run: the bound here is 2 mm, which the flume without the control misses
-/// threefold. Also asserted: the flume keeps its water within 0.5% (measured −0.15%; −1.0%
-/// without the control).
+/// The mean-level bound, 1 mm over 10 periods, checked with an instrument that can
+/// resolve it: the water's volume over the first wavelength (the surface gauges read 5–9 mm
+/// high once the surface particles are disordered, docs/waves.md), in the steep wave's flume
+/// run to 17.2 s with the inlet's level control (τ = 1 s, filter 1.2 s) returning the water
+/// the inlet plane lets out. Reference: mass conservation, still water's depth. Over the 10
+/// whole periods from 5.0 s: the mean level within 1 mm of the still level (measured −0.45
+/// mm; −8.3 mm without the control over 8 periods), and the later five periods' mean within 1
+/// mm of the earlier five's (measured +0.58 mm; −2.6 mm without). One particle in the strip
+/// is 1.1 mm of level at this dp, so single periods scatter by ±2 mm; the bounds are on
+/// means of five and ten. Also asserted: the flume keeps its water within 0.5% (measured
+/// +0.40%; −1.0% without the control in 9 s).
 #[test]
 fn level_control_keeps_the_mean_level() {
-    let (r, dir) = run_scene_dir(&reduced(0.12, true), Some(0.05), None, "regular-level");
+    let mut scene = reduced(0.12, true);
+    scene.end_time = 17.2;
+    let (r, dir) = run_scene_dir(&scene, Some(0.05), None, "regular-level");
     assert!(r.instability.is_none(), "{:?}", r.instability);
     let rep = analyse(&dir).expect("analysis");
     print!("{}", scenarios::compare_waves::markdown(&rep));
@@ -124,5 +128,7 @@ fn level_control_keeps_the_mean_level() {
     assert_eq!(b.closure_error, 0.0, "{b:?}");
     assert!(b.net_change.abs() < 0.005, "{b:?}");
     let l = rep.levels.first().expect("the volume gauge");
-    assert!(l.drift.abs() < 2e-3, "{l:?}");
+    assert_eq!(l.period_means.len(), 10, "{l:?}");
+    assert!(l.drift.abs() < 1e-3, "{l:?}");
+    assert!(l.half_change().abs() < 1e-3, "{l:?}");
 }

@@ -25,6 +25,21 @@ pub struct LevelResult {
     pub t1: f64,
     /// Mean depth over the window minus the depth at t = 0 (m).
     pub drift: f64,
+    /// The mean over each whole period of the window, against the depth at t = 0 (m).
+    pub period_means: Vec<f64>,
+}
+
+impl LevelResult {
+    /// The drift across the window: the mean of its later half of periods minus that of its
+    /// earlier half (m; zero with fewer than two periods).
+    pub fn half_change(&self) -> f64 {
+        let n = self.period_means.len() / 2;
+        if n == 0 {
+            return 0.0;
+        }
+        let m = |s: &[f64]| s.iter().sum::<f64>() / s.len() as f64;
+        m(&self.period_means[self.period_means.len() - n..]) - m(&self.period_means[..n])
+    }
 }
 
 #[derive(Clone, Debug, Default, Serialize)]
@@ -136,19 +151,22 @@ pub fn analyse(run: &Path) -> Result<WaveReport, String> {
                     let t_end = sim.last().map_or(0.0, |p| p.0);
                     let t0 = inlet.ramp + (x_max - inlet.x) / cg + period;
                     let t1 = t0 + ((t_end - t0) / period).floor() * period;
-                    let inside: Vec<f64> = sim
-                        .iter()
-                        .filter(|p| p.0 >= t0 && p.0 < t1)
-                        .map(|p| p.1)
+                    let periods = ((t1 - t0) / period).round() as usize;
+                    let period_means = (0..periods)
+                        .filter_map(|n| {
+                            let a = t0 + n as f64 * period;
+                            mean(sim.iter().filter(|p| p.0 >= a && p.0 < a + period))
+                        })
                         .collect();
-                    if !inside.is_empty() {
+                    if let Some(drift) = mean(sim.iter().filter(|p| p.0 >= t0 && p.0 < t1)) {
                         rep.levels.push(LevelResult {
                             gauge: name.clone(),
                             x_min: *x_min,
                             x_max: *x_max,
                             t0,
                             t1,
-                            drift: inside.iter().sum::<f64>() / inside.len() as f64,
+                            drift,
+                            period_means,
                         });
                     }
                 }
@@ -382,13 +400,20 @@ pub fn markdown(r: &WaveReport) -> String {
     }
     for l in &r.levels {
         md += &format!(
-            "\nMean level from the water volume over x = {:.2}–{:.2} m ({}), {:.1}–{:.1} s: {:+.2} mm\n",
+            "\nMean level from the water volume over x = {:.2}–{:.2} m ({}), {:.1}–{:.1} s: {:+.2} mm; over its {} periods the later half against the earlier {:+.2} mm (period means {} mm)\n",
             l.x_min,
             l.x_max,
             l.gauge,
             l.t0,
             l.t1,
-            1000.0 * l.drift
+            1000.0 * l.drift,
+            l.period_means.len(),
+            1000.0 * l.half_change(),
+            l.period_means
+                .iter()
+                .map(|m| format!("{:+.1}", 1000.0 * m))
+                .collect::<Vec<_>>()
+                .join(" ")
         );
     }
     if let Some((a, b, k)) = &r.reflection {
@@ -429,4 +454,10 @@ pub fn markdown(r: &WaveReport) -> String {
         );
     }
     md
+}
+
+/// Mean of the values of (t, value) points; None when there are none.
+fn mean<'a>(points: impl Iterator<Item = &'a (f64, f64)>) -> Option<f64> {
+    let (n, sum) = points.fold((0usize, 0.0), |(n, s), p| (n + 1, s + p.1));
+    (n > 0).then(|| sum / n as f64)
 }

@@ -62,28 +62,9 @@ impl DensityMoments {
         mut each: impl FnMut(usize, f64, f64),
     ) -> Self {
         let mut m = Self::new(dim3);
-        grid.for_each_range(grid.cell_of_point(xg), |range, s| {
-            for j in range {
-                if p.kind[j] != Kind::Fluid {
-                    continue;
-                }
-                let xj = p.pos[j];
-                let r = [
-                    xj[0] + s[0] - xg[0],
-                    xj[1] + s[1] - xg[1],
-                    xj[2] + s[2] - xg[2],
-                ];
-                let r2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
-                if r2 >= k.support2 {
-                    continue;
-                }
-                let rd = r2.sqrt();
-                let w = k.w(rd);
-                let rho = p.rho[j] as f64;
-                let vol = mass / rho;
-                m.add(vol, rho, w, k.f(rd), r);
-                each(j, vol, w);
-            }
+        for_fluid_near(k, mass, grid, p, xg, |j, vol, w, f, r| {
+            m.add(vol, p.rho[j] as f64, w, f, r);
+            each(j, vol, w);
         });
         m
     }
@@ -113,6 +94,60 @@ impl DensityMoments {
             None => self.b[0] / self.a[0][0],
         })
     }
+}
+
+/// The fluid velocity at `xg` by the same first-order corrected interpolation, each
+/// component a field over the same moments, so that a velocity varying linearly is read
+/// exactly where the support is cut (under a free surface, above a bed); the Shepard average
+/// where the system is singular; None when no fluid is in reach. Gauges use it: a Shepard
+/// average under a crest leans toward the slower water below.
+pub(crate) fn velocity_at(
+    dim3: bool,
+    k: &Wendland,
+    mass: f64,
+    grid: &Grid,
+    p: &Particles,
+    xg: [f64; 3],
+) -> Option<[f64; 3]> {
+    let mut m = [0; 3].map(|_| DensityMoments::new(dim3));
+    for_fluid_near(k, mass, grid, p, xg, |j, vol, w, f, r| {
+        for (c, mc) in m.iter_mut().enumerate() {
+            mc.add(vol, p.vel[j][c] as f64, w, f, r);
+        }
+    });
+    let [u, v, w] = m.map(|mc| mc.density_at([0.0; 3]));
+    Some([u?, v?, w?])
+}
+
+/// Calls `each(j, V_j, W, F, r)` for every fluid particle j within the kernel support of
+/// `xg` (r = x_j − xg, periodic images included; ∇W = F r).
+fn for_fluid_near(
+    k: &Wendland,
+    mass: f64,
+    grid: &Grid,
+    p: &Particles,
+    xg: [f64; 3],
+    mut each: impl FnMut(usize, f64, f64, f64, [f64; 3]),
+) {
+    grid.for_each_range(grid.cell_of_point(xg), |range, s| {
+        for j in range {
+            if p.kind[j] != Kind::Fluid {
+                continue;
+            }
+            let xj = p.pos[j];
+            let r = [
+                xj[0] + s[0] - xg[0],
+                xj[1] + s[1] - xg[1],
+                xj[2] + s[2] - xg[2],
+            ];
+            let r2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
+            if r2 >= k.support2 {
+                continue;
+            }
+            let rd = r2.sqrt();
+            each(j, mass / p.rho[j] as f64, k.w(rd), k.f(rd), r);
+        }
+    });
 }
 
 /// Solves the leading n×n system by Gaussian elimination with partial pivoting on a copy;

@@ -145,4 +145,4 @@ impl OpenBoundaries {
 }
 
 #[cfg(test)]
-mod tests;
+pub(crate) mod tests;

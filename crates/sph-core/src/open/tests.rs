@@ -18,7 +18,7 @@ impl Inflow for Uniform {
     }
 }
 
-fn model() -> Model {
+pub(crate) fn model() -> Model {
     let (dp, h) = (0.02, 0.03);
     Model {
         dim: Dim::Two,
