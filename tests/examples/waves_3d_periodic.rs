@@ -14,7 +14,7 @@
 //! cargo run --release -p spindrift-tests --example waves_3d_periodic [DP] [2d | write DIR]
 //! (`2d`: the two 2-D runs only, a minute. `write DIR`: write the three scenes at DP to DIR,
 //! with checkpoints every 0.5 s, and run nothing, so that a long 3-D run can go through
-//! `spindrift run DIR/waves-3d.json` and continue with `--resume` after an interruption;
+//! `spindrift run DIR/waves-3d.json --out RUN` and continue with `spindrift run --resume RUN`;
 //! `spindrift compare waves RUN` then gives each H at L.)
 
 use scenarios::compare_waves::analyse;
