@@ -58,7 +58,7 @@ pub struct CaseResult {
 
 /// Whether `dir` holds this scene (so a checkpoint there may be resumed), and whether that
 /// run finished.
-fn run_state(scene: &crate::scene::Scene, dir: &Path) -> (bool, bool) {
+pub(crate) fn run_state(scene: &crate::scene::Scene, dir: &Path) -> (bool, bool) {
     let same_scene = crate::validate::load(&dir.join("scene.json"))
         .map(|s| &s == scene)
         .unwrap_or(false);

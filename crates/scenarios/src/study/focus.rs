@@ -18,6 +18,7 @@ use crate::inflow::{focused_group, target_model};
 use crate::runner::{run, RunOptions};
 use crate::scene::{Gauge, Scene};
 use crate::scene_open::WaveSpec;
+use crate::summary::Summary;
 use std::fmt::Write as _;
 use std::path::Path;
 
@@ -83,16 +84,24 @@ pub fn study(scene: &Scene, o: &Options, out: &Path) -> Result<Vec<Iteration>, S
     let mut done: Vec<(Iteration, Scene)> = vec![];
     for k in 0..=o.iterations {
         let dir = out.join(format!("iter_{k}"));
-        let b = build(&current, o.dp).map_err(|e| e.to_string())?;
-        eprintln!("study focus: iteration {k} -> {}", dir.display());
-        let opts = RunOptions {
-            out: dir.clone(),
-            until: Some(focus_t + o.window),
-            vtk: false,
-            progress: true,
+        let summary = match finished_run(&current, o.dp, &dir) {
+            Some(s) => {
+                eprintln!("study focus: iteration {k} read from {}", dir.display());
+                s
+            }
+            None => {
+                let b = build(&current, o.dp).map_err(|e| e.to_string())?;
+                eprintln!("study focus: iteration {k} -> {}", dir.display());
+                let opts = RunOptions {
+                    out: dir.clone(),
+                    until: Some(focus_t + o.window),
+                    vtk: false,
+                    progress: true,
+                };
+                run(b, None, &opts).map_err(|e| e.to_string())?.summary
+            }
         };
-        let r = run(b, None, &opts).map_err(|e| e.to_string())?;
-        if let Some(e) = &r.summary.error {
+        if let Some(e) = &summary.error {
             return Err(format!("iteration {k} went unstable: {e}"));
         }
         let rep = analyse(&dir)?;
@@ -110,7 +119,7 @@ pub fn study(scene: &Scene, o: &Options, out: &Path) -> Result<Vec<Iteration>, S
             focus,
             gain: span(1, 1.0),
             phase: span(2, 0.0),
-            wall_s: r.summary.wall_time_s,
+            wall_s: summary.wall_time_s,
         };
         eprintln!(
             "study focus: iteration {k}: crest {:+.1}%, time {:+.3} s",
@@ -151,6 +160,22 @@ fn nearest_gauge(scene: &Scene, x_f: f64) -> Option<String> {
         })
         .min_by(|a, b| a.1.total_cmp(&b.1))
         .map(|g| g.0)
+}
+
+/// The summary of a finished run of `scene` (at `dp`) in `dir`, so that an interrupted or
+/// extended study (another --relax or more iterations) reruns only what changed.
+fn finished_run(scene: &Scene, dp: Option<f64>, dir: &Path) -> Option<Summary> {
+    let mut resolved = scene.clone();
+    if let Some(dp) = dp {
+        resolved.dp = dp;
+    }
+    if !super::cylinder::run_state(&resolved, dir).1 {
+        return None;
+    }
+    let s: Summary =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).ok()?).ok()?;
+    // A run stopped early by an instability also leaves a summary; its end is not t_f + window.
+    s.error.is_none().then_some(s)
 }
 
 fn correction_of(scene: &Scene) -> &[[f64; 3]] {
