@@ -118,6 +118,9 @@ enum StudyCmd {
         /// is there), and run the models with the correction; 0: the plain group.
         #[arg(long, default_value_t = 0)]
         focus: usize,
+        /// The focusing's step (`study focus --relax`): in 3-D a full step overshoots.
+        #[arg(long, default_value_t = 1.0)]
+        focus_relax: f64,
         /// Study directory (default: runs/cylinder-study).
         #[arg(long)]
         out: Option<PathBuf>,
@@ -352,6 +355,7 @@ fn main() -> ExitCode {
                     coefsound,
                     timeseries,
                     focus,
+                    focus_relax,
                     out,
                     report_only,
                     threads: t,
@@ -374,7 +378,15 @@ fn main() -> ExitCode {
             base.dp = dp;
             base.timeseries = timeseries;
             let out = out.unwrap_or_else(|| PathBuf::from("runs/cylinder-study"));
-            match cylinder::study(&base, &cases, &models, &out, report_only, focus) {
+            match cylinder::study(
+                &base,
+                &cases,
+                &models,
+                &out,
+                report_only,
+                focus,
+                focus_relax,
+            ) {
                 Ok(rows) => {
                     print!("{}", scenarios::study::cylinder_table::markdown(&rows));
                     println!("wrote {}", out.join("cylinder.md").display());

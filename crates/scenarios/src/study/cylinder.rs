@@ -235,8 +235,14 @@ pub fn study(
     out: &Path,
     report_only: bool,
     focus: usize,
+    focus_relax: f64,
 ) -> Result<Vec<CaseResult>, String> {
     std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
+    if focus > 0 && !(focus_relax > 0.0 && focus_relax <= 1.0) {
+        return Err(format!(
+            "--focus-relax: {focus_relax} is not allowed; allowed: 0 < step ≤ 1"
+        ));
+    }
     if focus > 0 && base.timeseries.is_some() {
         return Err(
             "--focus: not with --timeseries (focusing corrects the group's components)".into(),
@@ -259,15 +265,15 @@ pub fn study(
     if focus > 0 {
         for f in &mut flumes {
             f.correction = if report_only {
-                super::cylinder_focus::earlier_for(f, out).ok_or_else(|| {
+                super::cylinder_focus::earlier_for(f, focus_relax, out).ok_or_else(|| {
                     format!(
                         "--report-only --focus: no focusing of {} in {}",
                         f.case.name(),
-                        super::cylinder_focus::dir(f, out).display()
+                        super::cylinder_focus::dir(f, focus_relax, out).display()
                     )
                 })?
             } else {
-                super::cylinder_focus::correction(f, focus, out)?
+                super::cylinder_focus::correction(f, focus, focus_relax, out)?
             };
         }
     }

@@ -18,17 +18,28 @@ use std::path::{Path, PathBuf};
 /// holds after the ramp.
 const WINDOW: f64 = 2.5;
 
-/// Where the focusing runs of `flume`'s case go.
-pub fn dir(flume: &Flume, out: &Path) -> PathBuf {
-    out.join(format!("focus-{}", flume.case.name().to_lowercase()))
+/// Where the focusing runs of `flume`'s case go (one folder per relaxation, so a study with
+/// another step never takes the other's correction).
+pub fn dir(flume: &Flume, relax: f64, out: &Path) -> PathBuf {
+    let step = if relax == 1.0 {
+        String::new()
+    } else {
+        format!("-r{relax}")
+    };
+    out.join(format!("focus-{}{step}", flume.case.name().to_lowercase()))
 }
 
 /// The correction for `flume`'s case: read from an earlier focusing of the same flume under
-/// `out`, or made now with `iterations` corrections (each one 3-D run).
-pub fn correction(flume: &Flume, iterations: usize, out: &Path) -> Result<Vec<[f64; 3]>, String> {
+/// `out`, or made now with `iterations` corrections (each one 3-D run) of step `relax`.
+pub fn correction(
+    flume: &Flume,
+    iterations: usize,
+    relax: f64,
+    out: &Path,
+) -> Result<Vec<[f64; 3]>, String> {
     let plain = plain(flume);
     let scene = plain.scene().map_err(|e| e.to_string())?;
-    let dir = dir(flume, out);
+    let dir = dir(flume, relax, out);
     let written = dir.join("scene_focused.json");
     if let Some(c) = earlier(&scene, &written) {
         eprintln!(
@@ -51,16 +62,16 @@ pub fn correction(flume: &Flume, iterations: usize, out: &Path) -> Result<Vec<[f
         dp: None,
         iterations,
         window,
-        relax: 1.0,
+        relax,
     };
     focus::study(&scene, &o, &dir)?;
     earlier(&scene, &written).ok_or_else(|| format!("{}: no correction written", written.display()))
 }
 
 /// The correction an earlier focusing of `flume`'s case under `out` made, if there is one.
-pub fn earlier_for(flume: &Flume, out: &Path) -> Option<Vec<[f64; 3]>> {
+pub fn earlier_for(flume: &Flume, relax: f64, out: &Path) -> Option<Vec<[f64; 3]>> {
     let scene = plain(flume).scene().ok()?;
-    earlier(&scene, &dir(flume, out).join("scene_focused.json"))
+    earlier(&scene, &dir(flume, relax, out).join("scene_focused.json"))
 }
 
 /// The flume the focusing runs in: the fixed cylinder, the plain group.
@@ -107,21 +118,23 @@ mod tests {
             dp: Some(0.0555556),
             ..Flume::paper(PaperCase::T12NB3, CylinderModel::Hinged)
         };
-        assert_eq!(earlier_for(&f, &dir), None);
+        assert_eq!(earlier_for(&f, 1.0, &dir), None);
         let mut made = plain(&f).scene().unwrap();
         let nodes = vec![[4.0, 1.3, 0.2]];
         if let Some(WaveSpec::Focused { correction, .. }) = made.inlet.as_mut().map(|i| &mut i.wave)
         {
             *correction = nodes.clone();
         }
-        let d = super::dir(&f, &dir);
+        let d = super::dir(&f, 1.0, &dir);
         std::fs::create_dir_all(&d).unwrap();
         std::fs::write(
             d.join("scene_focused.json"),
             serde_json::to_string(&made).unwrap(),
         )
         .unwrap();
-        assert_eq!(earlier_for(&f, &dir), Some(nodes));
+        assert_eq!(earlier_for(&f, 1.0, &dir), Some(nodes.clone()));
+        // Another step size keeps its own folder.
+        assert_eq!(earlier_for(&f, 0.5, &dir), None);
         // Another dp, another path: the correction does not hold there.
         for other in [
             Flume {
@@ -133,7 +146,7 @@ mod tests {
                 ..f.clone()
             },
         ] {
-            assert_eq!(earlier_for(&other, &dir), None);
+            assert_eq!(earlier_for(&other, 1.0, &dir), None);
         }
         std::fs::remove_dir_all(&dir).ok();
     }
