@@ -84,7 +84,7 @@ pub fn study(scene: &Scene, o: &Options, out: &Path) -> Result<Vec<Iteration>, S
     let mut done: Vec<(Iteration, Scene)> = vec![];
     for k in 0..=o.iterations {
         let dir = out.join(format!("iter_{k}"));
-        let summary = match finished_run(&current, o.dp, &dir) {
+        let summary = match finished_run(&current, o.dp, focus_t + o.window, &dir) {
             Some(s) => {
                 eprintln!("study focus: iteration {k} read from {}", dir.display());
                 s
@@ -162,9 +162,10 @@ fn nearest_gauge(scene: &Scene, x_f: f64) -> Option<String> {
         .map(|g| g.0)
 }
 
-/// The summary of a finished run of `scene` (at `dp`) in `dir`, so that an interrupted or
-/// extended study (another --relax or more iterations) reruns only what changed.
-fn finished_run(scene: &Scene, dp: Option<f64>, dir: &Path) -> Option<Summary> {
+/// The summary of a finished run of `scene` (at `dp`, to `until` or beyond) in `dir`, so that
+/// an interrupted or extended study (another --relax or more iterations) reruns only what
+/// changed.
+fn finished_run(scene: &Scene, dp: Option<f64>, until: f64, dir: &Path) -> Option<Summary> {
     let mut resolved = scene.clone();
     if let Some(dp) = dp {
         resolved.dp = dp;
@@ -174,8 +175,9 @@ fn finished_run(scene: &Scene, dp: Option<f64>, dir: &Path) -> Option<Summary> {
     }
     let s: Summary =
         serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).ok()?).ok()?;
-    // A run stopped early by an instability also leaves a summary; its end is not t_f + window.
-    s.error.is_none().then_some(s)
+    // A run stopped early by an instability also leaves a summary; so does a run of a
+    // narrower window.
+    (s.error.is_none() && s.end_time >= until - 1e-9).then_some(s)
 }
 
 fn correction_of(scene: &Scene) -> &[[f64; 3]] {
