@@ -105,11 +105,16 @@ pub fn run_case(flume: &Flume, out: &Path, progress: bool) -> Result<CaseResult,
     analyse(flume, &dir)
 }
 
+/// The `summary.json` of a run directory.
+pub(crate) fn read_summary(dir: &Path) -> Result<Summary, String> {
+    let path = dir.join("summary.json");
+    let text = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+    serde_json::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))
+}
+
 /// Reads a finished run directory.
 pub fn analyse(flume: &Flume, dir: &Path) -> Result<CaseResult, String> {
-    let text = std::fs::read_to_string(dir.join("summary.json"))
-        .map_err(|e| format!("{}: {e}", dir.join("summary.json").display()))?;
-    let summary: Summary = serde_json::from_str(&text).map_err(|e| format!("summary.json: {e}"))?;
+    let summary = read_summary(dir)?;
     let body = read_csv(&dir.join("bodies/cylinder.csv"))?;
     let eta_rows = read_csv(&dir.join("gauges/eta_focus.csv"))?;
     let t = |row: &Vec<f64>| row[0] - flume.lead;

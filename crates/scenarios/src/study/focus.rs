@@ -173,8 +173,7 @@ fn finished_run(scene: &Scene, dp: Option<f64>, until: f64, dir: &Path) -> Optio
     if !super::cylinder::run_state(&resolved, dir).1 {
         return None;
     }
-    let s: Summary =
-        serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).ok()?).ok()?;
+    let s = super::cylinder::read_summary(dir).ok()?;
     // A run stopped early by an instability also leaves a summary; so does a run of a
     // narrower window.
     (s.error.is_none() && s.end_time >= until - 1e-9).then_some(s)
