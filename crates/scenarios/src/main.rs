@@ -2,7 +2,7 @@
 
 use clap::{Parser, Subcommand};
 use scenarios::{bench, build, builtin, check, checkpoint, compare, runner, validate};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 #[derive(Parser)]
@@ -248,14 +248,11 @@ fn main() -> ExitCode {
             reference,
         } => {
             if case == "waves" {
-                return match scenarios::compare_waves::analyse(&run_dir) {
-                    Ok(r) => {
-                        print!("{}", scenarios::compare_waves::markdown(&r));
-                        println!("wrote {}", run_dir.join("compare").display());
-                        ExitCode::SUCCESS
-                    }
-                    Err(e) => fail(1, &e),
-                };
+                return finish(
+                    scenarios::compare_waves::analyse(&run_dir),
+                    |r| print!("{}", scenarios::compare_waves::markdown(&r)),
+                    &run_dir.join("compare"),
+                );
             }
             if case != "kleefsman" {
                 return fail(
@@ -263,19 +260,18 @@ fn main() -> ExitCode {
                     &format!("compare: case `{case}` unknown; allowed: kleefsman, waves"),
                 );
             }
-            match compare::kleefsman(&run_dir, &reference) {
-                Ok(errs) => {
+            finish(
+                compare::kleefsman(&run_dir, &reference),
+                |errs| {
                     for e in errs {
                         println!(
                             "{}: rmse {:.4}, rmse/peak {:.3}, peak {:.4} vs {:.4}",
                             e.gauge, e.rmse, e.nrmse, e.peak_sim, e.peak_ref
                         );
                     }
-                    println!("wrote {}", run_dir.join("compare").display());
-                    ExitCode::SUCCESS
-                }
-                Err(e) => fail(1, &e),
-            }
+                },
+                &run_dir.join("compare"),
+            )
         }
         Cmd::Study {
             what:
@@ -305,13 +301,11 @@ fn main() -> ExitCode {
                 window,
                 relax,
             };
-            match scenarios::study::focus::study(&scene, &o, &out) {
-                Ok(_) => {
-                    println!("wrote {}", out.join("focus.md").display());
-                    ExitCode::SUCCESS
-                }
-                Err(e) => fail(1, &e),
-            }
+            finish(
+                scenarios::study::focus::study(&scene, &o, &out),
+                |_| {},
+                &out.join("focus.md"),
+            )
         }
         Cmd::Study {
             what:
@@ -334,13 +328,11 @@ fn main() -> ExitCode {
             let out = out.unwrap_or_else(|| {
                 PathBuf::from("runs").join(format!("{}-resolution", scene.name))
             });
-            match scenarios::study::resolution::study(&scene, &dp, until, &out) {
-                Ok(_) => {
-                    println!("wrote {}", out.join("resolution.md").display());
-                    ExitCode::SUCCESS
-                }
-                Err(e) => fail(1, &e),
-            }
+            finish(
+                scenarios::study::resolution::study(&scene, &dp, until, &out),
+                |_| {},
+                &out.join("resolution.md"),
+            )
         }
         Cmd::Study {
             what:
@@ -378,7 +370,7 @@ fn main() -> ExitCode {
             base.dp = dp;
             base.timeseries = timeseries;
             let out = out.unwrap_or_else(|| PathBuf::from("runs/cylinder-study"));
-            match cylinder::study(
+            let result = cylinder::study(
                 &base,
                 &cases,
                 &models,
@@ -386,14 +378,12 @@ fn main() -> ExitCode {
                 report_only,
                 focus,
                 focus_relax,
-            ) {
-                Ok(rows) => {
-                    print!("{}", scenarios::study::cylinder_table::markdown(&rows));
-                    println!("wrote {}", out.join("cylinder.md").display());
-                    ExitCode::SUCCESS
-                }
-                Err(e) => fail(1, &e),
-            }
+            );
+            finish(
+                result,
+                |rows| print!("{}", scenarios::study::cylinder_table::markdown(&rows)),
+                &out.join("cylinder.md"),
+            )
         }
         Cmd::Scenes => {
             for (name, _) in builtin::SCENES {
@@ -407,6 +397,18 @@ fn main() -> ExitCode {
 fn fail(code: u8, msg: &str) -> ExitCode {
     eprintln!("error: {msg}");
     ExitCode::from(code)
+}
+
+/// A command's end: its report and the path it wrote, or its error (exit status 1).
+fn finish<T>(result: Result<T, String>, report: impl FnOnce(T), wrote: &Path) -> ExitCode {
+    match result {
+        Ok(r) => {
+            report(r);
+            println!("wrote {}", wrote.display());
+            ExitCode::SUCCESS
+        }
+        Err(e) => fail(1, &e),
+    }
 }
 
 fn run(
