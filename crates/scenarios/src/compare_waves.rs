@@ -9,7 +9,7 @@ use crate::inflow::target_model;
 use crate::plot::{self, Series};
 use crate::scene::{Gauge, Scene};
 use crate::scene_open::WaveSpec;
-use crate::wave_analysis::{reflection_two_gauge, zero_crossing};
+use crate::wave_analysis::{harmonic, reflection_two_gauge, zero_crossing};
 use serde::Serialize;
 use std::path::Path;
 use waves::{dispersion, WaveModel};
@@ -55,6 +55,11 @@ pub struct GaugeResult {
     pub height_error: f64,
     pub period: f64,
     pub period_error: f64,
+    /// Twice the amplitude of the first harmonic at the imposed period, over the window's
+    /// whole periods. For a second-order Stokes wave crest-to-trough is exactly this, and
+    /// unlike the zero-crossing height it is not moved by noise that adds crossings.
+    pub height_harmonic: f64,
+    pub height_harmonic_error: f64,
     /// Mean level over the window minus the gauge's still-water reading at t = 0 (m).
     pub mean_drift: f64,
 }
@@ -179,6 +184,8 @@ pub fn analyse(run: &Path) -> Result<WaveReport, String> {
                 // passed, plus one period for the front's own spread.
                 let t0 = inlet.ramp + (x - inlet.x) / cg + period;
                 if let Some(st) = zero_crossing(&sim, t0, t_end) {
+                    let h1 =
+                        harmonic(&sim, t0, t_end, omega).map_or(f64::NAN, |z| 2.0 * z.0.hypot(z.1));
                     rep.regular.push(GaugeResult {
                         gauge: name.clone(),
                         x: *x,
@@ -190,6 +197,8 @@ pub fn analyse(run: &Path) -> Result<WaveReport, String> {
                         height_error: st.height / height - 1.0,
                         period: st.period,
                         period_error: st.period / period - 1.0,
+                        height_harmonic: h1,
+                        height_harmonic_error: h1 / height - 1.0,
                         mean_drift: st.mean,
                     });
                 }
@@ -381,10 +390,10 @@ fn profile_at_max(
 pub fn markdown(r: &WaveReport) -> String {
     let mut md = format!("Scene `{}`, dp = {} m.\n\n", r.scene, r.dp);
     if !r.regular.is_empty() {
-        md += "| gauge | x (m) | window (s) | waves | H (m) | H error | T (s) | T error | mean drift (mm) |\n|---|---|---|---|---|---|---|---|---|\n";
+        md += "| gauge | x (m) | window (s) | waves | H (m) | H error | H, first harmonic | T (s) | T error | mean drift (mm) |\n|---|---|---|---|---|---|---|---|---|---|\n";
         for g in &r.regular {
             md += &format!(
-                "| {} | {:.3} | {:.1}–{:.1} | {} | {:.4} | {:+.1}% | {:.4} | {:+.2}% | {:+.2} |\n",
+                "| {} | {:.3} | {:.1}–{:.1} | {} | {:.4} | {:+.1}% | {:+.1}% | {:.4} | {:+.2}% | {:+.2} |\n",
                 g.gauge,
                 g.x,
                 g.t0,
@@ -392,6 +401,7 @@ pub fn markdown(r: &WaveReport) -> String {
                 g.waves,
                 g.height,
                 100.0 * g.height_error,
+                100.0 * g.height_harmonic_error,
                 g.period,
                 100.0 * g.period_error,
                 1000.0 * g.mean_drift
