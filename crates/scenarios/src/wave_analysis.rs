@@ -164,4 +164,33 @@ mod tests {
         assert!(s.height <= 2.0 * (a_i + a_r) + 1e-9 && s.height >= 2.0 * (a_i - a_r));
         assert!(s.mean.abs() < 2e-4, "{s:?}");
     }
+
+    /// Reference: a second-order Stokes record, whose crest-to-trough height is exactly twice
+    /// its first harmonic, with a ripple at 9.5ω of 0.3 of the amplitude. The ripple adds
+    /// zero crossings (twice the waves), which take 30% off the zero-crossing height; the
+    /// first harmonic at ω all but ignores it and keeps the height to 1e-3 relative.
+    #[test]
+    fn first_harmonic_keeps_the_height_under_ripple() {
+        let (a, a2, w) = (0.025, 0.004, 5.236);
+        let rec: Vec<(f64, f64)> = (0..3600)
+            .map(|i| {
+                let t = i as f64 * 0.005;
+                let th = w * t;
+                (
+                    t,
+                    a * th.cos() + a2 * (2.0 * th).cos() + 0.3 * a * (9.5 * th).cos(),
+                )
+            })
+            .collect();
+        let z = harmonic(&rec, 0.0, 18.0, w).unwrap();
+        let h1 = 2.0 * z.0.hypot(z.1);
+        assert!((h1 / (2.0 * a) - 1.0).abs() < 1e-3, "{h1}");
+        let zc = zero_crossing(&rec, 0.0, 18.0).unwrap();
+        let periods = 18.0 * w / std::f64::consts::TAU;
+        assert!(
+            (zc.waves as f64) > 1.5 * periods,
+            "the ripple should add crossings: {zc:?}"
+        );
+        assert!(zc.height < 0.8 * 2.0 * a, "{zc:?}");
+    }
 }
