@@ -53,6 +53,10 @@ pub const SCENES: &[(&str, &str)] = &[
         include_str!("../../../scenes/waves-regular-2d.json"),
     ),
     (
+        "waves-regular-2d-fine",
+        include_str!("../../../scenes/waves-regular-2d-fine.json"),
+    ),
+    (
         "waves-focused-2d",
         include_str!("../../../scenes/waves-focused-2d.json"),
     ),
