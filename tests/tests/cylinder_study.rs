@@ -102,6 +102,18 @@ fn breaking_and_non_breaking_loads_and_the_hinge_response() {
     // Inertia loading leads the crest (MacCamy–Fuchs: by δ/ω, a quarter period in the long-
     // wave limit, less with the wetted-length term); measured 0.07 s ahead.
     assert!(nb.fx_peak.1 < nb.crest.1, "{:?} {:?}", nb.fx_peak, nb.crest);
+    // MacCamy–Fuchs driven by the gauge's record: the SPH wave's linear load against the
+    // second-order group's (measured 0.99 here, 0.98 at c0 15), and the SPH force against
+    // MacCamy–Fuchs of its own wave on the group's small front, where linear theory holds.
+    // That is 0.75 at this D/dp = 3 and c0 (0.84 at c0 15; 1.00 at D/dp = 4, in
+    // docs/cylinder-study.md): the bound allows the coarse spacing's measured deficit and 10%.
+    let share = nb.mf_of_eta.0 / nb.mf_of_eta.1;
+    println!(
+        "T14NB3 fixed: wave's share {share:.3}, front gain {:.3}",
+        nb.front_gain
+    );
+    assert!((0.9..=1.1).contains(&share), "{:?}", nb.mf_of_eta);
+    assert!((0.65..=1.1).contains(&nb.front_gain), "{}", nb.front_gain);
 
     // The breaking case runs on the hinged cylinder only: the paper found the hinge barely
     // changes the peak force (the fixed runs are in docs/cylinder-study.md), and one 3-D run

@@ -5,6 +5,7 @@
 
 use super::flume::{CylinderModel, Flume};
 use super::load_cycle::{load_cycle, LoadCycle};
+use super::measured_load::{force_from_elevation, gain, peak_near};
 use super::reference::{reference, Reference};
 use super::spectrum::{amplitude_spectrum, Spectrum};
 use crate::build::build;
@@ -19,6 +20,10 @@ use waves::PaperCase;
 /// lowest shows in the fixed cylinder's Fx at about c0 / 3.3 m (6.5, 9.0 and 19.7 Hz at
 /// coefsound 7, 10 and 20, measured), so coefsound ≥ 14.
 pub const RESPONSE_BAND: (f64, f64) = (3.0, 12.0);
+
+/// Taper (s) at each end of the focal gauge's record before it drives MacCamy–Fuchs: a fifth
+/// of the peak period, so the crest, half a second or more from either end, is untouched.
+const ETA_TAPER: f64 = 0.25;
 
 /// Width of the centred moving average the peak force is read from (s). The weakly
 /// compressible fluid rings acoustically on a coarse body (spikes one sample wide); 25 ms
@@ -53,6 +58,17 @@ pub struct CaseResult {
     pub spectrum: Option<Spectrum>,
     /// Highest Fx spectrum peak in [`RESPONSE_BAND`]: (Hz, N).
     pub response_peak: Option<(f64, f64)>,
+    /// Peak of the linear MacCamy–Fuchs force driven by the focal gauge's record (N), from
+    /// the SPH's record and from the second-order group's over the same window
+    /// ([`force_from_elevation`]): the first over the second is the SPH wave's share of the
+    /// force ratio, the SPH peak over the first the cylinder's.
+    pub mf_of_eta: (f64, f64),
+    /// That estimate's record from the SPH's η, (t, Fx).
+    pub mf_of_eta_series: Vec<(f64, f64)>,
+    /// The smoothed SPH Fx over that estimate, least squares over the group's front (from the
+    /// record's start to half a peak period before the crest), where the waves are small: a
+    /// gain well above 1 there is the cylinder's, not the crest's nonlinearity.
+    pub front_gain: f64,
     pub reference: Reference,
 }
 
@@ -174,6 +190,33 @@ pub fn analyse(flume: &Flume, dir: &Path) -> Result<CaseResult, String> {
         fx.first().map_or(-1.0, |p| p.0.max(-3.0)),
         fx.last().map_or(1.0, |p| p.0),
     );
+    let reference = reference(
+        flume.case,
+        t0,
+        t1,
+        t_last.is_finite().then_some(t_last - flume.lead),
+    );
+    let mf_of = |record: &[(f64, f64)]| {
+        let (_, t_crest) = max_by(record);
+        let cyl = waves::Cylinder::PAPER;
+        let depth = PaperCase::DEPTH;
+        let f = force_from_elevation(record, 0.005, depth, cyl.radius(), cyl.x, ETA_TAPER)
+            .unwrap_or_default();
+        (peak_near(&f, t_crest, quarter), f)
+    };
+    let sph_eta: Vec<(f64, f64)> = eta
+        .iter()
+        .copied()
+        .filter(|p| p.0 >= t0 && p.0 <= t1)
+        .collect();
+    let (from_sph, mf_of_eta_series) = mf_of(&sph_eta);
+    let mf_of_eta = (from_sph, mf_of(&reference.eta).0);
+    let front_gain = gain(
+        &smoothed,
+        &mf_of_eta_series,
+        t0 + ETA_TAPER,
+        crest.1 - 2.0 * quarter,
+    );
     Ok(CaseResult {
         flume: flume.clone(),
         dir: dir.to_path_buf(),
@@ -189,12 +232,10 @@ pub fn analyse(flume: &Flume, dir: &Path) -> Result<CaseResult, String> {
         profile,
         spectrum,
         response_peak,
-        reference: reference(
-            flume.case,
-            t0,
-            t1,
-            t_last.is_finite().then_some(t_last - flume.lead),
-        ),
+        mf_of_eta,
+        mf_of_eta_series,
+        front_gain,
+        reference,
     })
 }
 

@@ -34,6 +34,10 @@ pub fn write(rows: &[CaseResult], out: &Path) -> Result<(), String> {
             "MacCamy–Fuchs C_M, 2nd-order kinematics",
             &of_case[0].reference.series,
         ));
+        fx.push(Series::line(
+            "MacCamy–Fuchs of the SPH's η (linear)",
+            &of_case[0].mf_of_eta_series,
+        ));
         let name = case.name().to_lowercase();
         lines(
             &out.join(format!("fx_{name}.png")),

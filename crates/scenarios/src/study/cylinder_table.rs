@@ -104,6 +104,19 @@ const COLUMNS: &[Column] = &[
     col("fx_over_mf_second", "SPH / MF 2nd", Some(3), 2, |r| {
         num(r.fx_peak.0 / r.reference.mf_second)
     }),
+    col("mf_sph_eta_n", "MF of SPH η (N)", Some(2), 1, |r| {
+        num(r.mf_of_eta.0)
+    }),
+    col(
+        "mf_theory_eta_n",
+        "MF of 2nd-order η (N)",
+        Some(2),
+        1,
+        |r| num(r.mf_of_eta.1),
+    ),
+    col("front_gain", "SPH / MF of SPH η, front", Some(3), 2, |r| {
+        num(r.front_gain)
+    }),
     col("u_max_m_s", "u max at crest, SPH (m/s)", Some(3), 2, |r| {
         num(umax(&r.profile))
     }),
@@ -210,6 +223,9 @@ mod tests {
             profile: vec![(0.9, 0.1)],
             spectrum: None,
             response_peak: None,
+            mf_of_eta: (45.0, 47.0),
+            mf_of_eta_series: vec![],
+            front_gain: 1.1,
             reference: Reference {
                 mf_linear: 48.0,
                 mf_second: 50.0,

@@ -8,6 +8,7 @@ pub mod cylinder_table;
 pub mod flume;
 pub mod focus;
 pub mod load_cycle;
+pub mod measured_load;
 pub mod reference;
 pub mod resolution;
 pub mod spectrum;

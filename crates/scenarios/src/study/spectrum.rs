@@ -21,28 +21,10 @@ pub struct Spectrum {
 
 /// The spectrum of `samples` (time, value), resampled at `dt`.
 pub fn amplitude_spectrum(samples: &[(f64, f64)], dt: f64) -> Option<Spectrum> {
-    let (t0, t1) = (samples.first()?.0, samples.last()?.0);
-    if dt.is_nan() || dt <= 0.0 {
-        return None;
-    }
-    let n = ((t1 - t0) / dt).floor() as usize + 1;
+    let v = resample(samples, dt)?;
+    let n = v.len();
     if n < 8 {
         return None;
-    }
-    let mut v = Vec::with_capacity(n);
-    let mut j = 0;
-    for i in 0..n {
-        let t = t0 + i as f64 * dt;
-        while j + 2 < samples.len() && samples[j + 1].0 < t {
-            j += 1;
-        }
-        let (a, b) = (samples[j], samples[(j + 1).min(samples.len() - 1)]);
-        let w = if b.0 > a.0 {
-            (t - a.0) / (b.0 - a.0)
-        } else {
-            0.0
-        };
-        v.push(a.1 + w.clamp(0.0, 1.0) * (b.1 - a.1));
     }
     let mean = v.iter().sum::<f64>() / n as f64;
     let hann =
@@ -62,6 +44,32 @@ pub fn amplitude_spectrum(samples: &[(f64, f64)], dt: f64) -> Option<Spectrum> {
         freq: (0..=half).map(|k| k as f64 * df).collect(),
         amp: buf[..=half].iter().map(|c| c.norm() * scale).collect(),
     })
+}
+
+/// `samples` (time, value), sorted in time, linearly interpolated at t0 + i dt from the first
+/// sample's time t0 to the last's; `None` for an empty record or a step that is not positive.
+pub fn resample(samples: &[(f64, f64)], dt: f64) -> Option<Vec<f64>> {
+    let (t0, t1) = (samples.first()?.0, samples.last()?.0);
+    if dt.is_nan() || dt <= 0.0 {
+        return None;
+    }
+    let n = ((t1 - t0) / dt).floor() as usize + 1;
+    let mut v = Vec::with_capacity(n);
+    let mut j = 0;
+    for i in 0..n {
+        let t = t0 + i as f64 * dt;
+        while j + 2 < samples.len() && samples[j + 1].0 < t {
+            j += 1;
+        }
+        let (a, b) = (samples[j], samples[(j + 1).min(samples.len() - 1)]);
+        let w = if b.0 > a.0 {
+            (t - a.0) / (b.0 - a.0)
+        } else {
+            0.0
+        };
+        v.push(a.1 + w.clamp(0.0, 1.0) * (b.1 - a.1));
+    }
+    Some(v)
 }
 
 impl Spectrum {
