@@ -38,6 +38,22 @@ fn resumed_run_matches_continuous_run_bit_for_bit() {
     )
     .unwrap();
     assert_eq!(rest.state.step, full.state.step);
+    // The resumed summary counts the whole run: its steps from t = 0, and the first
+    // segment's wall time up to its checkpoint (recorded to the millisecond; the segment's
+    // own summary also counts the file writing after it) on top of its own.
+    let s = &rest.summary;
+    assert_eq!(s.steps_total, full.summary.steps);
+    assert_eq!(s.steps + half.summary.steps, full.summary.steps);
+    let both = half.summary.wall_time_s + s.wall_time_s;
+    assert!(
+        s.wall_time_total_s <= both + 2e-3
+            && s.wall_time_total_s > s.wall_time_s + 0.5 * half.summary.wall_time_s,
+        "{} against {} + {}",
+        s.wall_time_total_s,
+        half.summary.wall_time_s,
+        s.wall_time_s
+    );
+    assert_eq!(s.run_wall_time_s(), s.wall_time_total_s);
     assert_eq!(rest.state.time.to_bits(), full.state.time.to_bits());
     assert!(
         rest.state == full.state,

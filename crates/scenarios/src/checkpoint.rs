@@ -14,6 +14,11 @@ pub struct Counters {
     pub next_gauge: u64,
     pub next_vtk: u64,
     pub next_checkpoint: u64,
+    /// Wall time (ms) the run had taken, over all its segments, when this was written: a
+    /// resumed run's summary reports the whole run's cost, not only its last segment's.
+    /// Absent (0) in checkpoints written before it.
+    #[serde(default)]
+    pub wall_ms: u64,
 }
 
 #[derive(Serialize, Deserialize)]
@@ -198,6 +203,7 @@ mod tests {
             next_gauge: 5,
             next_vtk: 2,
             next_checkpoint: 1,
+            wall_ms: 12_345,
         };
         let back = decode(&encode(&s, c, None)).unwrap();
         assert_eq!(back.state, s);

@@ -117,6 +117,8 @@ pub fn run(built: Built, resume: Option<Saved>, opts: &RunOptions) -> Result<Run
 
     let start_time = state.time;
     let t0 = Instant::now();
+    let wall_before_ms = counters.wall_ms;
+    let wall_ms_now = |t0: Instant| wall_before_ms + t0.elapsed().as_millis() as u64;
     let mut particle_steps = 0u128;
     let mut pairs = 0u128;
     let mut steps = 0u64;
@@ -181,6 +183,7 @@ pub fn run(built: Built, resume: Option<Saved>, opts: &RunOptions) -> Result<Run
             } else {
                 index + 1
             };
+            counters.wall_ms = wall_ms_now(t0);
             let c = *counters;
             writer.send(Msg::Checkpoint {
                 index,
@@ -236,6 +239,7 @@ pub fn run(built: Built, resume: Option<Saved>, opts: &RunOptions) -> Result<Run
     }
     if instability.is_some() {
         // The state is the last good one (the start of the failed step): keep it.
+        counters.wall_ms = wall_ms_now(t0);
         let c = counters;
         writer.send(Msg::Checkpoint {
             index: c.next_checkpoint.max(1),
@@ -274,7 +278,9 @@ pub fn run(built: Built, resume: Option<Saved>, opts: &RunOptions) -> Result<Run
         start_time,
         end_time: state.time,
         steps,
+        steps_total: state.step,
         wall_time_s: wall,
+        wall_time_total_s: wall + wall_before_ms as f64 * 1e-3,
         particle_steps_per_s: particle_steps as f64 / wall,
         interactions_per_s: pairs as f64 / wall,
         dt_min,

@@ -15,8 +15,16 @@ pub struct Summary {
     pub particles_final: usize,
     pub start_time: f64,
     pub end_time: f64,
+    /// Steps and wall time of this segment (from `start_time`; the whole run unless resumed).
     pub steps: u64,
+    /// Steps from t = 0, over all segments of a resumed run.
+    #[serde(default)]
+    pub steps_total: u64,
     pub wall_time_s: f64,
+    /// Wall time over all segments, from the checkpoints' record; a run resumed from a
+    /// checkpoint older than that record counts only the segments since.
+    #[serde(default)]
+    pub wall_time_total_s: f64,
     pub particle_steps_per_s: f64,
     pub interactions_per_s: f64,
     pub dt_min: f64,
@@ -33,6 +41,23 @@ pub struct Summary {
     /// Per body: the extremes of its record (at the gauge times).
     #[serde(default)]
     pub bodies: Vec<BodySummary>,
+}
+
+impl Summary {
+    /// The whole run's wall time: all segments where the checkpoints recorded them, else this
+    /// segment's (a summary written before the record, or a run never resumed).
+    pub fn run_wall_time_s(&self) -> f64 {
+        if self.wall_time_total_s > 0.0 {
+            self.wall_time_total_s
+        } else {
+            self.wall_time_s
+        }
+    }
+
+    /// Steps from t = 0 where recorded, else this segment's.
+    pub fn run_steps(&self) -> u64 {
+        self.steps_total.max(self.steps)
+    }
 }
 
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]

@@ -61,9 +61,12 @@ const COLUMNS: &[Column] = &[
     col("particles", "", None, 0, |r| {
         num(r.summary.particles_final as f64)
     }),
-    col("steps", "", None, 0, |r| num(r.summary.steps as f64)),
+    col("steps", "", None, 0, |r| num(r.summary.run_steps() as f64)),
     col("wall_s", "runtime (s)", Some(1), 0, |r| {
-        num(r.summary.wall_time_s)
+        num(r.summary.run_wall_time_s())
+    }),
+    col("last_segment_from_s", "", Some(3), 0, |r| {
+        num(r.summary.start_time)
     }),
     col("crest_m", "crest (m)", Some(4), 3, |r| num(r.crest.0)),
     col("crest_theory_m", "2nd-order crest (m)", Some(4), 3, |r| {
