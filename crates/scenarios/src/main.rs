@@ -28,7 +28,7 @@ enum Cmd {
         #[arg(long)]
         threads: Option<usize>,
         /// Re-resolve the scene at this particle spacing (m).
-        #[arg(long)]
+        #[arg(long, value_parser = spacing)]
         dp: Option<f64>,
         /// Stop at this simulated time (s) instead of the scene's end_time.
         #[arg(long)]
@@ -43,7 +43,7 @@ enum Cmd {
     /// Validate a scene and print particle counts, h, the first dt, memory and runtime estimates.
     Check {
         scene: String,
-        #[arg(long)]
+        #[arg(long, value_parser = spacing)]
         dp: Option<f64>,
         #[arg(long)]
         threads: Option<usize>,
@@ -86,7 +86,7 @@ enum StudyCmd {
     /// the hinge response against MacCamy–Fuchs, as a table and the paper's figures.
     Cylinder {
         /// Particle spacing (m; the periodic 0.5 m width allows up to 0.06).
-        #[arg(long)]
+        #[arg(long, value_parser = spacing)]
         dp: Option<f64>,
         /// Cases of Table 1, comma separated, or all.
         #[arg(long, value_delimiter = ',')]
@@ -136,7 +136,7 @@ enum StudyCmd {
     Focus {
         scene: String,
         /// Particle spacing (m; default: the scene's).
-        #[arg(long)]
+        #[arg(long, value_parser = spacing)]
         dp: Option<f64>,
         /// Corrections after the first run (each costs one run).
         #[arg(long, default_value_t = 3)]
@@ -160,7 +160,7 @@ enum StudyCmd {
     Resolution {
         scene: String,
         /// Particle spacings (m), comma separated, e.g. 0.04,0.03,0.02.
-        #[arg(long, value_delimiter = ',', required = true)]
+        #[arg(long, value_delimiter = ',', required = true, value_parser = spacing)]
         dp: Vec<f64>,
         /// Stop every run at this simulated time (s).
         #[arg(long)]
@@ -171,6 +171,15 @@ enum StudyCmd {
         #[arg(long)]
         threads: Option<usize>,
     },
+}
+
+/// Every `--dp`: a positive, finite spacing in metres (clap names the flag and exits with 2).
+fn spacing(s: &str) -> Result<f64, String> {
+    match s.parse::<f64>() {
+        Ok(d) if d > 0.0 && d.is_finite() => Ok(d),
+        Ok(d) => Err(format!("{d} is not a positive spacing (m)")),
+        Err(e) => Err(format!("{s:?} is not a number: {e}")),
+    }
 }
 
 fn threads(n: Option<usize>) {
@@ -290,9 +299,6 @@ fn main() -> ExitCode {
                 Ok(s) => s,
                 Err(e) => return fail(2, &e.to_string()),
             };
-            if let Some(d) = dp.filter(|d| !(*d > 0.0 && d.is_finite())) {
-                return fail(2, &format!("--dp: {d} is not a positive spacing (m)"));
-            }
             let out =
                 out.unwrap_or_else(|| PathBuf::from("runs").join(format!("{}-focus", scene.name)));
             let o = scenarios::study::focus::Options {
@@ -322,9 +328,6 @@ fn main() -> ExitCode {
                 Ok(s) => s,
                 Err(e) => return fail(2, &e.to_string()),
             };
-            if let Some(bad) = dp.iter().find(|d| !(**d > 0.0 && d.is_finite())) {
-                return fail(2, &format!("--dp: {bad} is not a positive spacing (m)"));
-            }
             let out = out.unwrap_or_else(|| {
                 PathBuf::from("runs").join(format!("{}-resolution", scene.name))
             });

@@ -208,5 +208,9 @@ fn resolution_study_writes_its_table_and_plot() {
         .output()
         .unwrap();
     assert_eq!(bad.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&bad.stderr).contains("--dp: -1"));
+    let err = String::from_utf8_lossy(&bad.stderr);
+    assert!(
+        err.contains("--dp") && err.contains("-1 is not a positive spacing"),
+        "{err}"
+    );
 }
