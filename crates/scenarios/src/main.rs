@@ -109,6 +109,9 @@ enum StudyCmd {
         /// Speed of sound as a multiple of sqrt(g h) (the scenes: 20).
         #[arg(long)]
         coefsound: Option<f64>,
+        /// Artificial-viscosity coefficient alpha (the scenes: 0.01; the paper: 0.001).
+        #[arg(long)]
+        alpha: Option<f64>,
         /// Drive the inlet from this time-series CSV (times in scene time) instead of the
         /// second-order group.
         #[arg(long)]
@@ -348,6 +351,7 @@ fn main() -> ExitCode {
                     lead,
                     after,
                     coefsound,
+                    alpha,
                     timeseries,
                     focus,
                     focus_relax,
@@ -370,6 +374,7 @@ fn main() -> ExitCode {
             base.lead = lead.unwrap_or_else(|| Flume::default_lead(inlet));
             base.after = after;
             base.coefsound = coefsound;
+            base.alpha = alpha;
             base.dp = dp;
             base.timeseries = timeseries;
             let out = out.unwrap_or_else(|| PathBuf::from("runs/cylinder-study"));

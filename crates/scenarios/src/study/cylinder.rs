@@ -339,7 +339,7 @@ pub fn study(
     }
     if rows.is_empty() {
         return Err(format!(
-            "--report-only: {} holds no finished run of these knobs (same dp, inlet, outlet, lead, after, coefsound and time series)",
+            "--report-only: {} holds no finished run of these knobs (same dp, inlet, outlet, lead, after, coefsound, alpha and time series)",
             out.display()
         ));
     }

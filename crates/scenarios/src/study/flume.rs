@@ -49,6 +49,9 @@ pub struct Flume {
     pub after: f64,
     /// Speed of sound as a multiple of √(g h) (the templates: 20).
     pub coefsound: Option<f64>,
+    /// Monaghan's artificial-viscosity coefficient α (the templates: 0.01; the paper: 0.001).
+    /// It acts on the cylinder too, as a drag-like load (docs/cylinder-study.md).
+    pub alpha: Option<f64>,
     pub dp: Option<f64>,
     /// Drive the inlet from a time-series file (the `waves` crate's CSV v1, times in scene
     /// time) instead of the second-order group, as the paper drove it from its external
@@ -70,6 +73,7 @@ impl Flume {
             lead: Self::default_lead(-3.0),
             after: 1.5,
             coefsound: None,
+            alpha: None,
             dp: None,
             timeseries: None,
             correction: vec![],
@@ -198,6 +202,9 @@ impl Flume {
         if let Some(c) = self.coefsound {
             v["physics"]["coefsound"] = Value::from(c);
         }
+        if let Some(a) = self.alpha {
+            v["physics"]["alpha"] = Value::from(a);
+        }
         // Gauges left inside the inlet's buffer would read the imposed wave, not the SPH one.
         let inlet = self.inlet_x;
         if let Some(g) = v["gauges"].as_array_mut() {
@@ -296,6 +303,13 @@ mod tests {
         f.inlet_x = 0.0;
         let e = f.scene().unwrap_err().to_string();
         assert!(e.contains("inlet_x") && e.contains("0"), "{e}");
+        // α reaches the physics, and a bad one is refused by the scene check with its field.
+        f.inlet_x = -1.0;
+        f.alpha = Some(0.001);
+        assert_eq!(f.scene().unwrap().physics.alpha, 0.001);
+        f.alpha = Some(-1.0);
+        let e = f.scene().unwrap_err().to_string();
+        assert!(e.contains("physics.alpha"), "{e}");
     }
 
     #[test]
