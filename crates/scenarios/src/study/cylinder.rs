@@ -66,8 +66,8 @@ pub struct CaseResult {
     /// That estimate's record from the SPH's η, (t, Fx).
     pub mf_of_eta_series: Vec<(f64, f64)>,
     /// The smoothed SPH Fx over that estimate, least squares over the group's front (from the
-    /// record's start to half a peak period before the crest), where the waves are small: a
-    /// gain well above 1 there is the cylinder's, not the crest's nonlinearity.
+    /// end of the record's start taper to half a peak period before the crest), where the
+    /// waves are small: a gain off 1 there is the cylinder's, not the crest's nonlinearity.
     pub front_gain: f64,
     pub reference: Reference,
 }
@@ -196,6 +196,7 @@ pub fn analyse(flume: &Flume, dir: &Path) -> Result<CaseResult, String> {
         t1,
         t_last.is_finite().then_some(t_last - flume.lead),
     );
+    // The focal gauge stands at x = 0 (the flume's `eta_focus`), the cylinder's axis at R.
     let mf_of = |record: &[(f64, f64)]| {
         let (_, t_crest) = max_by(record);
         let cyl = waves::Cylinder::PAPER;
