@@ -106,7 +106,8 @@ fn breaking_and_non_breaking_loads_and_the_hinge_response() {
     // second-order group's (measured 0.99 here, 0.98 at c0 15), and the SPH force against
     // MacCamy–Fuchs of its own wave on the group's small front, where linear theory holds.
     // That is 0.75 at this D/dp = 3 and c0 (0.84 at c0 15; 1.00 at D/dp = 4; all at α 0.01,
-    // which adds a viscous load: 0.81 at D/dp = 4 and α 0.001; docs/cylinder-study.md): the bound allows the coarse spacing's measured deficit and 10%.
+    // which adds a viscous load: 0.81 at D/dp = 4 and α 0.001; docs/cylinder-study.md).
+    // The bound allows the coarse spacing's measured deficit and 10%.
     let share = nb.mf_of_eta.0 / nb.mf_of_eta.1;
     println!(
         "T14NB3 fixed: wave's share {share:.3}, front gain {:.3}",
