@@ -50,7 +50,7 @@ pub fn force_from_elevation(
         .collect();
     let mut planner = FftPlanner::new();
     planner.plan_fft_forward(m).process(&mut buf);
-    let mf = MacCamyFuchs::new(1000.0).expect("positive density");
+    let mf = MacCamyFuchs::new(super::reference::RHO).expect("positive density");
     buf[0] = Complex::new(0.0, 0.0);
     buf[m / 2] = Complex::new(0.0, 0.0);
     for j in 1..m / 2 {

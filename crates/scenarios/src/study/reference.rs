@@ -12,7 +12,8 @@
 use waves::loads::{Cylinder, MacCamyFuchs, Morison};
 use waves::{FocusedGroup, Order, PaperCase, WaveModel};
 
-const RHO: f64 = 1000.0;
+/// Water density of the paper's flume (kg/m³), for every analytic load here.
+pub(crate) const RHO: f64 = 1000.0;
 
 /// Peak forces (N) over the focus window, and the time series of the second-order estimate.
 #[derive(Clone, Debug, PartialEq)]
