@@ -6,6 +6,16 @@
 //! hydrostatic pressure a wall particle extrapolates is first-order accurate at a corner, and
 //! four corners in 2-D (eight in 3-D) are a few particles of the block's surface; measured
 //! errors are printed.
+//!
+//! Load bands on a plate holding back still water, against hydrostatics: a band [a, b] of a
+//! vertical wall feels ρ0 g ∫ (H − z) dz. An SPH body's load is spread over its particles
+//! within the kernel's reach (2h) of the water; smoothing a linear distribution with a
+//! symmetric kernel leaves it linear, so the bands away from the bed hold their share closely:
+//! tolerance 1% on the bands from z = 0.1 to 0.3 m (measured within 0.2%). The band the
+//! surface cuts (0.3–0.4 m) takes 3%: its reference load (H − 0.3)²/2 moves 5% per dp/4 of
+//! surface height, the settled surface's uncertainty (measured +0.2%). The bottom band shares
+//! the water in the corner with the bed, which is not part of the body (measured −4.8%,
+//! tolerance 6%), and so does the whole (−2.1%, tolerance 3%).
 
 use scenarios::build::build;
 use scenarios::checkpoint;
@@ -38,6 +48,69 @@ fn archimedes(scene: &str, volume: f64, t0: f64) {
 #[test]
 fn submerged_block_feels_its_displaced_weight_2d() {
     archimedes("archimedes-2d", 0.2 * 0.12, 0.3);
+}
+
+/// A fixed plate holding back still water (depth H, water on one side), in five bands
+/// 0.1 m tall: band [a, b] feels ρ0 g ∫ (H − z) dz over its wetted part.
+#[test]
+fn plate_bands_feel_the_hydrostatic_distribution_2d() {
+    let s = scenarios::validate::parse(
+        r#"{
+      "format": 1, "name": "plate-bands-2d", "dim": 2, "dp": 0.01, "end_time": 0.6,
+      "physics": { "eos": "tait", "coefsound": 20, "coefh": 1.5, "cfl": 0.2, "alpha": 0.02,
+                   "diffusion": "fourtakas", "delta": 0.1, "walls": "mdbc" },
+      "fluid": [{ "box": { "min": [0, 0, 0], "max": [0.5, 0, 0.4] } }],
+      "walls": [{ "tank": { "min": [0, 0, 0], "max": [0.6, 0, 0.6], "layers": 5 } }],
+      "bodies": [{
+        "name": "plate",
+        "shape": { "box": { "min": [0.5, 0, 0], "max": [0.54, 0, 0.5], "layers": 4 } },
+        "mass": { "density": 2000 },
+        "joint": "fixed",
+        "load_bands": [0, 0.1, 0.2, 0.3, 0.4, 0.5]
+      }],
+      "output": { "vtk_interval": 0, "gauge_interval": 0.01 }
+    }"#,
+    )
+    .expect("valid scene");
+    let (r, dir) = run_scene_dir(&s, None, None, "plate-bands-2d");
+    assert!(r.instability.is_none(), "{:?}", r.instability);
+    let b = scenarios::body_bands::BandLoads::read(&dir, "plate").unwrap();
+    let mean_fx = |k: usize| {
+        let v: Vec<f64> = b
+            .rows
+            .iter()
+            .filter(|row| row.0 >= 0.3)
+            .map(|row| row.1[k][0])
+            .collect();
+        v.iter().sum::<f64>() / v.len() as f64
+    };
+    let (rho_g, depth) = (1000.0 * 9.81, 0.4);
+    let wetted = |lo: f64, hi: f64| {
+        let hi = hi.min(depth);
+        rho_g * ((depth - lo).powi(2) - (depth - hi).max(0.0).powi(2)) / 2.0
+    };
+    let mut total = 0.0;
+    let mut errs: Vec<f64> = vec![];
+    for k in 0..5 {
+        let (lo, hi) = (b.edges[k], b.edges[k + 1]);
+        let (sph, want) = (mean_fx(k), wetted(lo, hi));
+        total += sph;
+        println!("band {lo:.1}–{hi:.1} m: Fx {sph:8.2} N/m, hydrostatic {want:8.2}");
+        errs.push(sph / want - 1.0);
+    }
+    let whole = rho_g * depth * depth / 2.0;
+    println!(
+        "all bands {total:.2} N/m against ρ g H²/2 = {whole:.2} ({:+.2}%)",
+        100.0 * (total / whole - 1.0)
+    );
+    for (k, tol) in [0.06, 0.01, 0.01, 0.03].into_iter().enumerate() {
+        assert!(errs[k].abs() < tol, "band {k}: {:+.2}%", 100.0 * errs[k]);
+    }
+    assert!((total / whole - 1.0).abs() < 0.03);
+    // The bands add up to the body's force.
+    let fx = records(&r, "plate").last().unwrap().fluid.force.x;
+    let last: f64 = b.rows.last().unwrap().1.iter().map(|f| f[0]).sum();
+    assert!((last - fx).abs() < 1e-6 * fx.abs(), "{last} against {fx}");
 }
 
 #[test]

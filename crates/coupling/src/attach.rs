@@ -18,6 +18,15 @@ pub struct BodyParticle {
 pub struct Attachment {
     pub body: BodyId,
     pub particles: Vec<BodyParticle>,
+    /// Band edges along the body frame's z (strictly increasing; empty for none): the load on
+    /// the particles of each band is reported apart, as the load on a part of the body.
+    pub bands: Vec<f64>,
+}
+
+/// The band of reference height `z` among `edges` (edges[i] ≤ z < edges[i + 1]).
+pub(crate) fn band_of(edges: &[f64], z: f64) -> Option<u32> {
+    let i = edges.partition_point(|&e| e <= z);
+    (i > 0 && i < edges.len()).then(|| (i - 1) as u32)
 }
 
 /// Per particle id (offset by the lowest body id): the body index and the reference data.
@@ -26,6 +35,8 @@ pub(crate) struct Slot {
     pub body: u32,
     pub reference: [f64; 3],
     pub ghost: [f64; 3],
+    /// The particle's load band, if its body has bands and it lies in one.
+    pub band: Option<u32>,
 }
 
 /// Dense table from particle id to slot, for ids in [lo, lo + len).
@@ -52,6 +63,7 @@ impl Table {
                     body: b as u32,
                     reference: p.reference,
                     ghost: [g[0] as f64, g[1] as f64, g[2] as f64],
+                    band: band_of(&a.bands, p.reference[2]),
                 });
             }
         }
@@ -61,5 +73,23 @@ impl Table {
     #[inline]
     pub fn get(&self, id: u32) -> Option<&Slot> {
         self.slots.get(id.wrapping_sub(self.lo) as usize)?.as_ref()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::band_of;
+
+    /// Bands are half-open, [edge, next edge); outside the edges, and with no edges, no band.
+    #[test]
+    fn a_height_falls_in_one_half_open_band() {
+        let e = [-0.5, 0.0, 0.25];
+        assert_eq!(band_of(&e, -0.6), None);
+        assert_eq!(band_of(&e, -0.5), Some(0));
+        assert_eq!(band_of(&e, -1e-12), Some(0));
+        assert_eq!(band_of(&e, 0.0), Some(1));
+        assert_eq!(band_of(&e, 0.2499), Some(1));
+        assert_eq!(band_of(&e, 0.25), None);
+        assert_eq!(band_of(&[], 0.0), None);
     }
 }

@@ -42,6 +42,9 @@ pub struct CouplerState {
     pub graph: Snapshot,
     pub last: Vec<Wrench>,
     pub watch: EnergyWatch,
+    /// The last band loads; absent from checkpoints written before bands existed.
+    #[serde(default)]
+    pub last_bands: Vec<Vec<DVec3>>,
 }
 
 pub struct Coupler {
@@ -62,6 +65,10 @@ pub struct Coupler {
     states: Vec<BodyState>,
     /// The corrector loads of the last accepted step.
     last: Vec<Wrench>,
+    /// Each body's band edges (empty: no bands), and the force on each band.
+    band_edges: Vec<Vec<f64>>,
+    bands: Vec<Vec<DVec3>>,
+    last_bands: Vec<Vec<DVec3>>,
     work_pending: f64,
     dt_limit: f64,
     watch: EnergyWatch,
@@ -94,7 +101,25 @@ impl Coupler {
                     what: format!("particle id {} is not a boundary particle", p.id),
                 });
             }
+            let e = &a.bands;
+            if e.len() == 1
+                || e.iter().any(|z| !z.is_finite())
+                || e.windows(2).any(|w| w[0] >= w[1])
+            {
+                return Err(CouplingError::Body {
+                    body: name,
+                    what: format!(
+                        "load band edges {e:?}: need none, or at least two, finite and strictly \
+                         increasing"
+                    ),
+                });
+            }
         }
+        let band_edges: Vec<Vec<f64>> = attachments.iter().map(|a| a.bands.clone()).collect();
+        let bands: Vec<Vec<DVec3>> = band_edges
+            .iter()
+            .map(|e| vec![DVec3::ZERO; e.len().saturating_sub(1)])
+            .collect();
         let bodies: Vec<BodyId> = attachments.iter().map(|a| a.body).collect();
         let holders = bodies
             .iter()
@@ -145,6 +170,9 @@ impl Coupler {
             coms: vec![DVec3::ZERO; n],
             states: Vec::with_capacity(n),
             last: vec![Wrench::ZERO; n],
+            band_edges,
+            last_bands: bands.clone(),
+            bands,
             work_pending: 0.0,
             dt_limit,
             watch: EnergyWatch::new(config.energy_every, tolerance, watched),
@@ -202,11 +230,18 @@ impl Coupler {
             .collect()
     }
 
+    /// Body `k`'s load band edges (empty: none) and the last accepted step's force on each
+    /// band (N; per metre of width in 2-D), in the order of [`Coupler::names`].
+    pub fn bands(&self, k: usize) -> (&[f64], &[DVec3]) {
+        (&self.band_edges[k], &self.last_bands[k])
+    }
+
     pub fn save(&self) -> CouplerState {
         CouplerState {
             graph: self.graph.snapshot(),
             last: self.last.clone(),
             watch: self.watch.clone(),
+            last_bands: self.last_bands.clone(),
         }
     }
 
@@ -220,6 +255,14 @@ impl Coupler {
         }
         self.graph.restore(&s.graph)?;
         self.last.clone_from(&s.last);
+        let same_bands = s.last_bands.len() == self.bands.len()
+            && s.last_bands
+                .iter()
+                .zip(&self.bands)
+                .all(|(a, b)| a.len() == b.len());
+        if same_bands {
+            self.last_bands.clone_from(&s.last_bands);
+        }
         self.watch = s.watch.clone();
         self.refresh_states();
         self.turn_ghosts();
@@ -325,7 +368,10 @@ impl BodyMotion for Coupler {
             body_idx,
             deriv,
             &self.coms,
-            &mut self.loads,
+            crate::loads::Sums {
+                wrenches: &mut self.loads,
+                bands: &mut self.bands,
+            },
         );
         if let Some(k) = self.loads.iter().position(|w| !w.is_finite()) {
             let name = self.graph.body_name(self.bodies[k]).to_string();
@@ -347,6 +393,7 @@ impl BodyMotion for Coupler {
                 }
                 self.step_graph(dt)?;
                 self.last.clone_from(&self.loads);
+                self.last_bands.clone_from(&self.bands);
                 self.work_pending = 0.0;
                 for (k, &b) in self.bodies.iter().enumerate() {
                     if self.kinematic[k] {

@@ -28,4 +28,4 @@ pub use attach::{Attachment, BodyParticle};
 pub use coupler::{Coupler, CouplerState, CouplingConfig};
 pub use energy::{fluid_energy, EnergyWatch};
 pub use error::CouplingError;
-pub use record::BodyRecord;
+pub use record::{bands_header, bands_row, BodyRecord};

@@ -6,7 +6,14 @@ use mbd::Wrench;
 use sph_core::interact::Deriv;
 use sph_core::Particles;
 
-/// F = Σ m a_i and T = Σ (x_i − c) × m a_i per body, c the body's centre of mass now.
+/// Where [`sum`] writes: one wrench per body, one force per band of each body.
+pub(crate) struct Sums<'a> {
+    pub wrenches: &'a mut [Wrench],
+    pub bands: &'a mut [Vec<DVec3>],
+}
+
+/// F = Σ m a_i and T = Σ (x_i − c) × m a_i per body, c the body's centre of mass now; and
+/// F over the particles of each load band of a body that has bands.
 ///
 /// Summed in particle order, one thread: the same state gives the same bits for any thread
 /// count (a restart is exact), and a body's few thousand particles cost microseconds.
@@ -17,9 +24,16 @@ pub(crate) fn sum(
     body_idx: &[u32],
     deriv: &[Deriv],
     coms: &[DVec3],
-    out: &mut [Wrench],
+    out: Sums,
 ) {
+    let Sums {
+        wrenches: out,
+        bands,
+    } = out;
     out.fill(Wrench::ZERO);
+    for b in bands.iter_mut() {
+        b.fill(DVec3::ZERO);
+    }
     for &i in body_idx {
         let i = i as usize;
         let Some(slot) = table.get(p.id[i]) else {
@@ -32,5 +46,8 @@ pub(crate) fn sum(
         let w = &mut out[slot.body as usize];
         w.force += f;
         w.torque += r.cross(f);
+        if let Some(k) = slot.band {
+            bands[slot.body as usize][k as usize] += f;
+        }
     }
 }

@@ -46,3 +46,24 @@ impl BodyRecord {
         )
     }
 }
+
+/// The header of a body's band file: time, then F_x, F_y, F_z of each band, named by its
+/// edges (`fx_n@lo:hi`, m).
+pub fn bands_header(edges: &[f64]) -> String {
+    let mut h = String::from("time_s");
+    for w in edges.windows(2) {
+        for c in ["fx", "fy", "fz"] {
+            h.push_str(&format!(",{c}_n@{:.6}:{:.6}", w[0], w[1]));
+        }
+    }
+    h
+}
+
+/// One row of a body's band file.
+pub fn bands_row(time: f64, forces: &[DVec3]) -> String {
+    let mut r = format!("{time:.9}");
+    for f in forces {
+        r.push_str(&format!(",{:.9e},{:.9e},{:.9e}", f.x, f.y, f.z));
+    }
+    r
+}

@@ -154,6 +154,7 @@ pub fn coupler(built: &Built) -> Result<Option<Coupler>, SceneError> {
         attachments.push(Attachment {
             body: id,
             particles: built.bodies[i].clone(),
+            bands: b.load_bands.clone(),
         });
     }
     let c = &scene.coupling;

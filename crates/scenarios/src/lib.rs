@@ -10,6 +10,7 @@
 
 pub mod bench;
 pub mod bodies;
+pub mod body_bands;
 pub mod body_plot;
 pub mod build;
 pub mod builtin;

@@ -98,10 +98,22 @@ pub fn run(built: Built, resume: Option<Saved>, opts: &RunOptions) -> Result<Run
         .map(|(g, _)| (g.name().to_string(), gauges::header(g)))
         .collect();
     let mut profiles = crate::profiles::Recorder::for_scene(&scene.gauges, model.dp);
+    // Each body's record file, then its band file where it has bands.
+    let body_files: Vec<(String, String)> = coupler.as_ref().map_or(vec![], |c| {
+        let mut files = vec![];
+        for (k, name) in body_names.iter().enumerate() {
+            files.push((name.clone(), BodyRecord::HEADER.to_string()));
+            let edges = c.bands(k).0;
+            if !edges.is_empty() {
+                files.push((format!("{name}_bands"), coupling::bands_header(edges)));
+            }
+        }
+        files
+    });
     let writer = Writer::start(
         &opts.out,
         &specs,
-        &body_names,
+        &body_files,
         resumed.then_some(state.time),
     )?;
     let mut series: Vec<(String, Series)> = specs.iter().map(|s| (s.0.clone(), vec![])).collect();
@@ -137,9 +149,15 @@ pub fn run(built: Built, resume: Option<Saved>, opts: &RunOptions) -> Result<Run
                 for (s, r) in body_series.iter_mut().zip(&recs) {
                     s.1.push(*r);
                 }
-                writer.send(Msg::Bodies {
-                    rows: recs.iter().map(|r| r.csv_row()).collect(),
-                });
+                let mut rows = vec![];
+                for (k, r) in recs.iter().enumerate() {
+                    rows.push(r.csv_row());
+                    let (edges, forces) = c.bands(k);
+                    if !edges.is_empty() {
+                        rows.push(coupling::bands_row(state.time, forces));
+                    }
+                }
+                writer.send(Msg::Bodies { rows });
             }
             scratch.ensure_sorted(state);
             let all: Vec<Vec<f64>> = scene

@@ -322,6 +322,11 @@ pub struct Body {
     /// Linear spring–damper lines from the body to the ground (a simple mooring).
     #[serde(default)]
     pub moorings: Vec<MooringLine>,
+    /// Edges (m, strictly increasing) of horizontal bands of the body, in z where the body
+    /// starts: the fluid force on each band's particles is written to `bodies/NAME_bands.csv`
+    /// (the load on a part of the body: e.g. above and below the still-water level).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub load_bands: Vec<f64>,
 }
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]

@@ -14,6 +14,34 @@ fn unit_axis(field: &str, v: [f64; 3]) -> Result<(), SceneError> {
     )
 }
 
+/// At most this many bands: each is a column of the body's band file.
+const MAX_BANDS: usize = 10_000;
+
+fn load_bands(at: &str, e: &[f64]) -> Result<(), SceneError> {
+    let field = format!("{at}.load_bands");
+    let bad = |value: String, allowed: &str| SceneError::Range {
+        field: field.clone(),
+        value,
+        allowed: allowed.into(),
+    };
+    if e.len() == 1 || e.len() > MAX_BANDS + 1 {
+        return Err(bad(
+            format!("{} edges", e.len()),
+            "none, or 2 to 10001 edges (one more than the bands)",
+        ));
+    }
+    for (j, w) in e.windows(2).enumerate() {
+        if !(w[0].is_finite() && w[1].is_finite() && w[0] < w[1]) {
+            return Err(SceneError::Range {
+                field: format!("{field}[{}]", j + 1),
+                value: format!("{} after {}", w[1], w[0]),
+                allowed: "finite edges in strictly increasing order (m)".into(),
+            });
+        }
+    }
+    Ok(())
+}
+
 pub(crate) fn bodies(s: &Scene) -> Result<(), SceneError> {
     let mut names = std::collections::HashSet::new();
     for (i, b) in s.bodies.iter().enumerate() {
@@ -64,6 +92,7 @@ pub(crate) fn bodies(s: &Scene) -> Result<(), SceneError> {
             }
         }
         joint(&at, &b.joint)?;
+        load_bands(&at, &b.load_bands)?;
         for (j, m) in b.moorings.iter().enumerate() {
             let f = format!("{at}.moorings[{j}]");
             finite3(&format!("{f}.fairlead"), m.fairlead)?;
@@ -199,5 +228,38 @@ fn joint(at: &str, j: &Joint) -> Result<(), SceneError> {
             )?;
             range(format!("{f}.ramp"), *ramp, *ramp >= 0.0, "≥ 0 s")
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::validate::{validate, SceneError};
+
+    fn with_bands(edges: Vec<f64>) -> Result<(), SceneError> {
+        let mut s = crate::builtin::resolve("floating-box-2d").unwrap();
+        s.bodies[0].load_bands = edges;
+        validate(&s)
+    }
+
+    fn field_of(r: Result<(), SceneError>) -> String {
+        match r {
+            Err(SceneError::Range { field, .. }) => field,
+            other => panic!("expected a range error, got {other:?}"),
+        }
+    }
+
+    #[test]
+    fn load_bands_must_be_increasing_finite_edges() {
+        assert!(with_bands(vec![]).is_ok());
+        assert!(with_bands(vec![0.3, 0.4, 0.5]).is_ok());
+        assert_eq!(field_of(with_bands(vec![0.3])), "bodies[0].load_bands");
+        assert_eq!(
+            field_of(with_bands(vec![0.3, 0.5, 0.4])),
+            "bodies[0].load_bands[2]"
+        );
+        assert_eq!(
+            field_of(with_bands(vec![0.3, f64::NAN])),
+            "bodies[0].load_bands[1]"
+        );
     }
 }

@@ -22,7 +22,7 @@ pub enum Msg {
         index: u64,
         bytes: Vec<u8>,
     },
-    /// One CSV row per body, in the order of the names given to `start`.
+    /// One CSV row per body file, in the order of the files given to `start`.
     Bodies {
         rows: Vec<String>,
     },
@@ -51,11 +51,11 @@ fn truncate_csv(path: &Path, t: f64) -> std::io::Result<()> {
 }
 
 impl Writer {
-    /// Opens the gauge files (`resume_at`: keep existing rows up to that time) and starts the thread.
+    /// Opens the gauge files and the body files (`bodies`: file stem and header) (`resume_at`: keep existing rows up to that time) and starts the thread.
     pub fn start(
         dir: &Path,
         gauges: &[(String, &'static str)],
-        bodies: &[String],
+        bodies: &[(String, String)],
         resume_at: Option<f64>,
     ) -> std::io::Result<Self> {
         for sub in ["gauges", "vtk", "checkpoints"] {
@@ -83,9 +83,9 @@ impl Writer {
             )?);
         }
         let mut body_files = vec![];
-        for name in bodies {
-            let path = dir.join("bodies").join(format!("{name}.csv"));
-            body_files.push(open(path, coupling::BodyRecord::HEADER)?);
+        for (stem, header) in bodies {
+            let path = dir.join("bodies").join(format!("{stem}.csv"));
+            body_files.push(open(path, header)?);
         }
         let pvd = dir.join("vtk").join("particles.pvd");
         let mut frames = match resume_at {
