@@ -53,7 +53,7 @@ pub fn bands_header(edges: &[f64]) -> String {
     let mut h = String::from("time_s");
     for w in edges.windows(2) {
         for c in ["fx", "fy", "fz"] {
-            h.push_str(&format!(",{c}_n@{:.6}:{:.6}", w[0], w[1]));
+            h.push_str(&format!(",{c}_n@{:.9}:{:.9}", w[0], w[1]));
         }
     }
     h

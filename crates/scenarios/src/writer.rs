@@ -65,7 +65,8 @@ impl Writer {
             std::fs::create_dir_all(dir.join("bodies"))?;
         }
         let open = |path: PathBuf, header: &str| -> std::io::Result<BufWriter<File>> {
-            let f = if let Some(t) = resume_at {
+            // A resumed run keeps a file it has; one it lacks (a new output) gets its header.
+            let f = if let (Some(t), true) = (resume_at, path.is_file()) {
                 truncate_csv(&path, t)?;
                 OpenOptions::new().append(true).create(true).open(&path)?
             } else {

@@ -75,6 +75,7 @@ pub struct Morison {
     cm: f64,
     cd: f64,
     surface: SurfaceLimit,
+    bottom: Option<f64>,
     moment_z: Option<f64>,
     quad: GaussLegendre,
 }
@@ -96,6 +97,7 @@ impl Morison {
             cm,
             cd,
             surface: SurfaceLimit::default(),
+            bottom: None,
             moment_z: None,
             quad: GaussLegendre::new(32),
         })
@@ -105,6 +107,13 @@ impl Morison {
     pub fn with_surface(mut self, surface: SurfaceLimit) -> Self {
         self.surface = surface;
         self
+    }
+
+    /// Lower limit z (m) of the integral (default: the bed), e.g. z = 0 for the load above
+    /// the still-water level; below the bed it is the bed.
+    pub fn with_bottom(mut self, z: f64) -> Result<Self, WaveError> {
+        self.bottom = Some(finite("bottom", z)?);
+        Ok(self)
     }
 
     /// Number of Gauss points over the wetted length.
@@ -133,14 +142,15 @@ impl Morison {
             SurfaceLimit::StillWaterLevel => 0.0,
         };
         let mut out = MorisonLoad::default();
-        if top <= -h {
+        let bottom = self.bottom.map_or(-h, |z| z.max(-h));
+        if top <= bottom {
             return out;
         }
         let zr = self.moment_z.unwrap_or(-h);
         let d = cylinder.diameter;
         let ci = self.density * self.cm * PI * d * d / 4.0;
         let cdr = 0.5 * self.density * self.cd * d;
-        for (z, w) in self.quad.points(-h, top) {
+        for (z, w) in self.quad.points(bottom, top) {
             let a = if ci != 0.0 {
                 wave.acceleration(cylinder.x, cylinder.y, z, t)
             } else {
@@ -404,6 +414,39 @@ mod tests {
             "{m} {}",
             tr.moment
         );
+    }
+
+    #[test]
+    fn morison_above_the_still_water_level() {
+        // Reference: linear Airy kinematics continued above the still-water level by the
+        // crate's default, Taylor extrapolation (∂u/∂t(z) = aω² sin ψ (cosh kh + kz sinh kh)
+        // / sinh kh), integrate in closed form: ∫₀^η ∂u/∂t dz = aω² sin ψ (η coth kh + kη²/2).
+        // And the part above z = 0 plus the part below it is the whole.
+        let w = RegularWave::new(0.1, 1.4, 1.0).unwrap();
+        let cyl = Cylinder {
+            x: 0.0,
+            y: 0.0,
+            diameter: 0.165,
+        };
+        let (a, k, om, h, r) = (0.05, w.wavenumber(), w.angular_frequency(), 1.0, 0.0825);
+        let whole = Morison::new(RHO, 2.0, 0.0).unwrap();
+        let above = whole.clone().with_bottom(0.0).unwrap();
+        let below = whole.clone().with_surface(SurfaceLimit::StillWaterLevel);
+        // ψ = −ωt = π/4: the surface is up and the fluid accelerates.
+        let t = -0.125 * 1.4;
+        let eta = w.elevation(0.0, 0.0, t);
+        let psi = -om * t;
+        let per_area = a * om * om * psi.sin() * (eta / (k * h).tanh() + 0.5 * k * eta * eta);
+        let want = RHO * 2.0 * PI * r * r * per_area;
+        let f = above.load(&w, &cyl, t).force[0];
+        assert!(eta > 0.0 && (f - want).abs() < 1e-9 * want, "{f} {want}");
+        let sum = f + below.load(&w, &cyl, t).force[0];
+        let all = whole.load(&w, &cyl, t).force[0];
+        // The whole integral spans the continuation's change of form at z = 0 (continuous in
+        // value and slope, not in curvature), where Gauss–Legendre is good to about 1e-6.
+        assert!((sum - all).abs() < 2e-6 * all.abs(), "{sum} {all}");
+        // Under a trough nothing stands above the still-water level.
+        assert_eq!(above.load(&w, &cyl, 0.5 * 1.4).force[0], 0.0);
     }
 
     #[test]

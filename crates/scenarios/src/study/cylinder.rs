@@ -8,6 +8,8 @@ use super::load_cycle::{load_cycle, LoadCycle};
 use super::measured_load::{force_from_elevation, gain, peak_near};
 use super::reference::{reference, Reference};
 use super::spectrum::{amplitude_spectrum, Spectrum};
+use super::waterline::Waterline;
+use crate::body_bands::BandLoads;
 use crate::build::build;
 use crate::runner::{run, RunOptions};
 use crate::summary::Summary;
@@ -69,14 +71,25 @@ pub struct CaseResult {
     /// end of the record's start taper to half a peak period before the crest), where the
     /// waves are small: a gain off 1 there is the cylinder's, not the crest's nonlinearity.
     pub front_gain: f64,
+    /// The load above and below the still-water level, from the cylinder's load bands (None
+    /// for a run made without them).
+    pub waterline: Option<Waterline>,
     pub reference: Reference,
 }
 
 /// Whether `dir` holds this scene (so a checkpoint there may be resumed), and whether that
 /// run finished.
 pub(crate) fn run_state(scene: &crate::scene::Scene, dir: &Path) -> (bool, bool) {
+    // Load bands only add an output file: a run made without them is the same run.
+    let plain = |s: &crate::scene::Scene| {
+        let mut s = s.clone();
+        for b in &mut s.bodies {
+            b.load_bands.clear();
+        }
+        s
+    };
     let same_scene = crate::validate::load(&dir.join("scene.json"))
-        .map(|s| &s == scene)
+        .map(|s| plain(&s) == plain(scene))
         .unwrap_or(false);
     (same_scene, same_scene && dir.join("summary.json").is_file())
 }
@@ -218,6 +231,17 @@ pub fn analyse(flume: &Flume, dir: &Path) -> Result<CaseResult, String> {
         t0 + ETA_TAPER,
         crest.1 - 2.0 * quarter,
     );
+    // The flume's bed is at z = 0, so its still-water level is at z = depth.
+    let waterline = BandLoads::read(dir, "cylinder").ok().map(|b| {
+        Waterline::new(
+            &b,
+            PaperCase::DEPTH,
+            flume.lead,
+            (crest.1, quarter),
+            fx_peak.1,
+            &reference.above_swl,
+        )
+    });
     Ok(CaseResult {
         flume: flume.clone(),
         dir: dir.to_path_buf(),
@@ -236,6 +260,7 @@ pub fn analyse(flume: &Flume, dir: &Path) -> Result<CaseResult, String> {
         mf_of_eta,
         mf_of_eta_series,
         front_gain,
+        waterline,
         reference,
     })
 }

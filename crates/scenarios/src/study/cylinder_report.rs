@@ -46,6 +46,26 @@ pub fn write(rows: &[CaseResult], out: &Path) -> Result<(), String> {
             "Fx (N)",
             &fx,
         )?;
+        if let Some(w) = &of_case[0].waterline {
+            lines(
+                &out.join(format!("fx_above_swl_{name}.png")),
+                &format!(
+                    "{case}, {}: Fx above and below the still-water level",
+                    of_case[0].flume.model.name()
+                ),
+                "t from linear focus (s)",
+                "Fx (N)",
+                &[
+                    Series::line("SPH above (25 ms mean)", &w.above),
+                    Series::line("SPH below", &w.below),
+                    Series::line(
+                        "MacCamy–Fuchs C_M, 2nd order, above",
+                        &of_case[0].reference.above_swl,
+                    ),
+                    Series::line("the same, whole", &of_case[0].reference.series),
+                ],
+            )?;
+        }
         lines(
             &out.join(format!("profile_{name}.png")),
             &format!("{case}: u along x = 0 at the crest (z from still water)"),

@@ -120,6 +120,19 @@ const COLUMNS: &[Column] = &[
     col("front_gain", "SPH / MF of SPH η, front", Some(3), 2, |r| {
         num(r.front_gain)
     }),
+    col("above_swl_n", "Fx above SWL, SPH (N)", Some(2), 1, |r| {
+        Cell::Num(r.waterline.as_ref().map(|w| w.above_peak.0))
+    }),
+    col("above_swl_at_peak_n", "", Some(2), 0, |r| {
+        Cell::Num(r.waterline.as_ref().map(|w| w.above_at_fx_peak))
+    }),
+    col(
+        "above_swl_theory_n",
+        "above SWL, MF C_M 2nd order (N)",
+        Some(2),
+        1,
+        |r| Cell::Num(r.waterline.as_ref().map(|w| w.theory_peak.0)),
+    ),
     col("u_max_m_s", "u max at crest, SPH (m/s)", Some(3), 2, |r| {
         num(umax(&r.profile))
     }),
@@ -229,6 +242,7 @@ mod tests {
             mf_of_eta: (45.0, 47.0),
             mf_of_eta_series: vec![],
             front_gain: 1.1,
+            waterline: None,
             reference: Reference {
                 mf_linear: 48.0,
                 mf_second: 50.0,
@@ -237,6 +251,7 @@ mod tests {
                 crest: 0.15,
                 series: vec![],
                 eta: vec![],
+                above_swl: vec![],
                 profile: vec![(0.8, 0.1)],
             },
         }

@@ -215,6 +215,20 @@ impl Flume {
                     .unwrap_or(true)
             });
         }
+        // Bands one dp tall on the cylinder, edges on the still-water level (the fluid's top):
+        // the load above it is the waterline load quasi-static theory does not hold.
+        let swl = num(&v["fluid"][0]["box"]["max"][2]);
+        let body = &mut v["bodies"][0];
+        let shape = &body["shape"]["cylinder"];
+        let (z0, z1) = (num(&shape["z_min"]), num(&shape["z_max"]));
+        let (k0, k1) = (
+            ((z0 - swl) / dp).floor() as i64,
+            ((z1 - swl) / dp).ceil() as i64,
+        );
+        let edges: Vec<f64> = (k0..=k1)
+            .map(|k| ((swl + k as f64 * dp) * 1e9).round() / 1e9)
+            .collect();
+        body["load_bands"] = serde_json::json!(edges);
         v["name"] = Value::from(format!("paper-{}-3d", self.run_name()));
         Ok(())
     }

@@ -12,3 +12,4 @@ pub mod measured_load;
 pub mod reference;
 pub mod resolution;
 pub mod spectrum;
+pub mod waterline;

@@ -29,6 +29,9 @@ pub struct Reference {
     pub series: Vec<(f64, f64)>,
     /// (t, η) of the second-order group at the focal gauge.
     pub eta: Vec<(f64, f64)>,
+    /// (t, F) of the second-order estimate's part above the still-water level (zero while
+    /// the surface at the axis is below it).
+    pub above_swl: Vec<(f64, f64)>,
     /// (u, z from still water) along x = 0 at the profile time, if one was asked for.
     pub profile: Vec<(f64, f64)>,
 }
@@ -62,6 +65,7 @@ pub fn reference(case: PaperCase, t0: f64, t1: f64, profile_t: Option<f64>) -> R
     let mf = MacCamyFuchs::new(RHO).expect("positive density");
     let inertia = Morison::new(RHO, cm, 0.0).expect("valid coefficients");
     let drag = Morison::new(RHO, cm, 1.0).expect("valid coefficients");
+    let above = inertia.clone().with_bottom(0.0).expect("finite");
     let mut r = Reference {
         mf_linear: f64::NEG_INFINITY,
         mf_second: f64::NEG_INFINITY,
@@ -70,6 +74,7 @@ pub fn reference(case: PaperCase, t0: f64, t1: f64, profile_t: Option<f64>) -> R
         crest: f64::NEG_INFINITY,
         series: vec![],
         eta: vec![],
+        above_swl: vec![],
         profile: profile_t.map_or(vec![], |t| velocity_profile(&sec, t)),
     };
     let n = ((t1 - t0) / 0.005).ceil().max(1.0) as usize;
@@ -83,6 +88,7 @@ pub fn reference(case: PaperCase, t0: f64, t1: f64, profile_t: Option<f64>) -> R
         r.crest = r.crest.max(eta);
         r.series.push((t, f2));
         r.eta.push((t, eta));
+        r.above_swl.push((t, above.load(&sec, &cyl, t).force[0]));
     }
     r
 }
