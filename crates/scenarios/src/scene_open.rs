@@ -76,6 +76,24 @@ pub enum WaveSpec {
     TimeSeries { path: String },
 }
 
+impl WaveSpec {
+    /// A focused group's input correction (empty for any other wave, or none).
+    pub fn correction(&self) -> &[[f64; 3]] {
+        match self {
+            WaveSpec::Focused { correction, .. } => correction,
+            _ => &[],
+        }
+    }
+
+    /// Removes and returns the correction, leaving the wave uncorrected.
+    pub fn take_correction(&mut self) -> Vec<[f64; 3]> {
+        match self {
+            WaveSpec::Focused { correction, .. } => std::mem::take(correction),
+            _ => vec![],
+        }
+    }
+}
+
 fn second() -> WaveOrder {
     WaveOrder::Second
 }

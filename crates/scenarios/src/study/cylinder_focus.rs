@@ -10,7 +10,6 @@
 use super::flume::{CylinderModel, Flume};
 use super::focus;
 use crate::scene::Scene;
-use crate::scene_open::WaveSpec;
 use crate::validate;
 use std::path::{Path, PathBuf};
 
@@ -94,15 +93,15 @@ fn earlier(scene: &Scene, path: &Path) -> Option<Vec<[f64; 3]>> {
 }
 
 fn take_correction(s: &mut Scene) -> Vec<[f64; 3]> {
-    match s.inlet.as_mut().map(|i| &mut i.wave) {
-        Some(WaveSpec::Focused { correction, .. }) => std::mem::take(correction),
-        _ => vec![],
-    }
+    s.inlet
+        .as_mut()
+        .map_or(vec![], |i| i.wave.take_correction())
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::scene_open::WaveSpec;
     use waves::PaperCase;
 
     /// A focusing is reused only for the flume it was made in: same knobs, any model.

@@ -180,10 +180,7 @@ fn finished_run(scene: &Scene, dp: Option<f64>, until: f64, dir: &Path) -> Optio
 }
 
 fn correction_of(scene: &Scene) -> &[[f64; 3]] {
-    match scene.inlet.as_ref().map(|i| &i.wave) {
-        Some(WaveSpec::Focused { correction, .. }) => correction,
-        _ => &[],
-    }
+    scene.inlet.as_ref().map_or(&[], |i| i.wave.correction())
 }
 
 /// The scene with its correction updated from the run in `dir`.
