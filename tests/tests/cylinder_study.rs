@@ -74,6 +74,15 @@ fn run(case: PaperCase, model: CylinderModel, coefsound: f64) -> CaseResult {
         r.fx_peak.0 / r.reference.mf_second,
         r.summary.wall_time_s
     );
+    let w = r
+        .waterline
+        .as_ref()
+        .expect("the study's cylinder carries load bands");
+    println!(
+        "  above the still-water level: SPH {:.1} N at t = {:.2} s ({:.1} N at the total's peak); \
+         the estimate's part {:.1} N",
+        w.above_peak.0, w.above_peak.1, w.above_at_fx_peak, w.theory_peak.0
+    );
     r
 }
 
