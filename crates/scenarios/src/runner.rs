@@ -98,15 +98,15 @@ pub fn run(built: Built, resume: Option<Saved>, opts: &RunOptions) -> Result<Run
         .map(|(g, _)| (g.name().to_string(), gauges::header(g)))
         .collect();
     let mut profiles = crate::profiles::Recorder::for_scene(&scene.gauges, model.dp);
-    // Each body's record file, then its band file where it has bands.
     let body_files: Vec<(String, String)> = coupler.as_ref().map_or(vec![], |c| {
         let mut files = vec![];
         for (k, name) in body_names.iter().enumerate() {
-            files.push((name.clone(), BodyRecord::HEADER.to_string()));
-            let edges = c.bands(k).0;
-            if !edges.is_empty() {
-                files.push((format!("{name}_bands"), coupling::bands_header(edges)));
-            }
+            files.extend(body_outputs(c, k).map(|o| match o {
+                BodyOutput::Record => (name.clone(), BodyRecord::HEADER.to_string()),
+                BodyOutput::Bands(edges, _) => {
+                    (format!("{name}_bands"), coupling::bands_header(edges))
+                }
+            }));
         }
         files
     });
@@ -151,11 +151,10 @@ pub fn run(built: Built, resume: Option<Saved>, opts: &RunOptions) -> Result<Run
                 }
                 let mut rows = vec![];
                 for (k, r) in recs.iter().enumerate() {
-                    rows.push(r.csv_row());
-                    let (edges, forces) = c.bands(k);
-                    if !edges.is_empty() {
-                        rows.push(coupling::bands_row(state.time, forces));
-                    }
+                    rows.extend(body_outputs(c, k).map(|o| match o {
+                        BodyOutput::Record => r.csv_row(),
+                        BodyOutput::Bands(_, forces) => coupling::bands_row(state.time, forces),
+                    }));
                 }
                 writer.send(Msg::Bodies { rows });
             }
@@ -336,4 +335,20 @@ pub fn run(built: Built, resume: Option<Saved>, opts: &RunOptions) -> Result<Run
         state,
         instability,
     })
+}
+
+/// One of a body's output files.
+enum BodyOutput<'a> {
+    /// Its kinematics and loads (`bodies/NAME.csv`).
+    Record,
+    /// Its loads per band, with the band edges (`bodies/NAME_bands.csv`).
+    Bands(&'a [f64], &'a [mbd::math::DVec3]),
+}
+
+/// Body `k`'s output files in the one order the writer's files and each row set share: the
+/// record, then the bands where the body has any.
+fn body_outputs(c: &Coupler, k: usize) -> impl Iterator<Item = BodyOutput<'_>> {
+    let (edges, forces) = c.bands(k);
+    std::iter::once(BodyOutput::Record)
+        .chain((!edges.is_empty()).then_some(BodyOutput::Bands(edges, forces)))
 }

@@ -147,12 +147,14 @@ pub fn analyse(flume: &Flume, dir: &Path) -> Result<CaseResult, String> {
     let body = read_csv(&dir.join("bodies/cylinder.csv"))?;
     let eta_rows = read_csv(&dir.join("gauges/eta_focus.csv"))?;
     let t = |row: &Vec<f64>| row[0] - flume.lead;
+    // Gauges read z above the bed; the study's η and profile heights are about the SWL.
+    let swl = flume.still_water_level();
     // bodies CSV columns: time 0, angle 8, fx 15, reaction force 21–23.
     let fx: Vec<(f64, f64)> = body.iter().map(|r| (t(r), r[15])).collect();
     let eta: Vec<(f64, f64)> = eta_rows
         .iter()
         .filter(|r| r[1].is_finite())
-        .map(|r| (t(r), r[1] - 1.0))
+        .map(|r| (t(r), r[1] - swl))
         .collect();
     let max_by = |s: &[(f64, f64)]| {
         s.iter()
@@ -172,7 +174,7 @@ pub fn analyse(flume: &Flume, dir: &Path) -> Result<CaseResult, String> {
     let profile: Vec<(f64, f64)> = prof_rows
         .iter()
         .filter(|r| r[0] == t_last && r[2].is_finite())
-        .map(|r| (r[2], r[1] - 1.0))
+        .map(|r| (r[2], r[1] - swl))
         .collect();
     let quarter = 0.25 * flume.case.peak_period();
     let smoothed = smooth(&fx, SMOOTHING);
@@ -213,8 +215,7 @@ pub fn analyse(flume: &Flume, dir: &Path) -> Result<CaseResult, String> {
     let mf_of = |record: &[(f64, f64)]| {
         let (_, t_crest) = max_by(record);
         let cyl = waves::Cylinder::PAPER;
-        let depth = PaperCase::DEPTH;
-        let f = force_from_elevation(record, 0.005, depth, cyl.radius(), cyl.x, ETA_TAPER)
+        let f = force_from_elevation(record, 0.005, swl, cyl.radius(), cyl.x, ETA_TAPER)
             .unwrap_or_default();
         (peak_near(&f, t_crest, quarter), f)
     };
@@ -231,11 +232,10 @@ pub fn analyse(flume: &Flume, dir: &Path) -> Result<CaseResult, String> {
         t0 + ETA_TAPER,
         crest.1 - 2.0 * quarter,
     );
-    // The flume's bed is at z = 0, so its still-water level is at z = depth.
     let waterline = BandLoads::read(dir, "cylinder").ok().map(|b| {
         Waterline::new(
             &b,
-            PaperCase::DEPTH,
+            swl,
             flume.lead,
             (crest.1, quarter),
             fx_peak.1,

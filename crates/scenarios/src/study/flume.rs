@@ -103,11 +103,21 @@ impl Flume {
         )
     }
 
-    /// The scene, validated.
-    pub fn scene(&self) -> Result<Scene, SceneError> {
+    fn template_value(&self) -> Value {
         let text =
             crate::builtin::get(self.model.template()).expect("paper templates are built in");
-        let mut v: Value = serde_json::from_str(text).expect("built-in scenes are valid JSON");
+        serde_json::from_str(text).expect("built-in scenes are valid JSON")
+    }
+
+    /// The still-water level (m above the bed at z = 0): the top of the template's water.
+    /// Band edges, gauge offsets and the waterline split all take it from here.
+    pub fn still_water_level(&self) -> f64 {
+        swl_of(&self.template_value())
+    }
+
+    /// The scene, validated.
+    pub fn scene(&self) -> Result<Scene, SceneError> {
+        let mut v = self.template_value();
         self.edit(&mut v)?;
         let mut s = validate::parse(&v.to_string())?;
         if let Some(dp) = self.dp {
@@ -217,7 +227,7 @@ impl Flume {
         }
         // Bands one dp tall on the cylinder, edges on the still-water level (the fluid's top):
         // the load above it is the waterline load quasi-static theory does not hold.
-        let swl = num(&v["fluid"][0]["box"]["max"][2]);
+        let swl = swl_of(v);
         let body = &mut v["bodies"][0];
         let shape = &body["shape"]["cylinder"];
         let (z0, z1) = (num(&shape["z_min"]), num(&shape["z_max"]));
@@ -232,6 +242,10 @@ impl Flume {
         v["name"] = Value::from(format!("paper-{}-3d", self.run_name()));
         Ok(())
     }
+}
+
+fn swl_of(v: &Value) -> f64 {
+    num(&v["fluid"][0]["box"]["max"][2])
 }
 
 fn num(v: &Value) -> f64 {
@@ -261,6 +275,18 @@ mod tests {
         assert_eq!(s.bodies, t.bodies);
         assert_eq!(s.inlet, t.inlet);
         assert_eq!(s.end_time, t.end_time);
+    }
+
+    /// The analysis measures η and the waterline from the flume's own water, the theory from
+    /// the paper's depth: they must be the same level, on both models.
+    #[test]
+    fn still_water_level_is_the_theorys_depth() {
+        for m in [CylinderModel::Fixed, CylinderModel::Hinged] {
+            let f = Flume::paper(PaperCase::T12NB3, m);
+            assert_eq!(f.still_water_level(), PaperCase::DEPTH);
+            let s = f.scene().unwrap();
+            assert!(s.bodies[0].load_bands.contains(&PaperCase::DEPTH));
+        }
     }
 
     /// The default scene of `spindrift run` is this study's quick flume, so its force is the
