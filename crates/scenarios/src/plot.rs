@@ -95,6 +95,14 @@ pub fn lines(
         y1 = y0 + 1.0;
     }
     let pad = 0.05 * (y1 - y0);
+    // Dots at the ends of the x range would sit on the axes.
+    let xpad = if series.iter().any(|s| s.dots) {
+        0.05 * (x1 - x0)
+    } else {
+        0.0
+    };
+    let corner = emptiest_corner(series, (x0, x1), (y0, y1));
+    let (x0, x1) = (x0 - xpad, x1 + xpad);
     let e = |e: &dyn std::fmt::Display| format!("plot {}: {e}", path.display());
     let root = BitMapBackend::new(path, (1000, 600)).into_drawing_area();
     root.fill(&WHITE).map_err(|x| e(&x))?;
@@ -137,6 +145,7 @@ pub fn lines(
     }
     chart
         .configure_series_labels()
+        .position(corner)
         .background_style(WHITE.mix(0.8))
         .border_style(BLACK)
         .label_font(("sans-serif", 15))
@@ -144,4 +153,31 @@ pub fn lines(
         .map_err(|x| e(&x))?;
     root.present().map_err(|x| e(&x))?;
     Ok(())
+}
+
+/// The chart corner holding the fewest points, for the legend: a fixed corner hides data on
+/// some chart or other (a peak, a dot).
+fn emptiest_corner(
+    series: &[Series],
+    (x0, x1): (f64, f64),
+    (y0, y1): (f64, f64),
+) -> SeriesLabelPosition {
+    let mut count = [0usize; 4];
+    for &(x, y) in series.iter().flat_map(|s| s.points.iter()) {
+        let (u, v) = ((x - x0) / (x1 - x0), (y - y0) / (y1 - y0));
+        // The legend covers about the outer 40% of the width and 30% of the height.
+        let (left, right, top, bottom) = (u < 0.4, u > 0.6, v > 0.7, v < 0.3);
+        for (k, hit) in [left && top, right && top, left && bottom, right && bottom]
+            .into_iter()
+            .enumerate()
+        {
+            count[k] += hit as usize;
+        }
+    }
+    match (0..4).min_by_key(|&k| count[k]) {
+        Some(0) => SeriesLabelPosition::UpperLeft,
+        Some(2) => SeriesLabelPosition::LowerLeft,
+        Some(3) => SeriesLabelPosition::LowerRight,
+        _ => SeriesLabelPosition::UpperRight,
+    }
 }
