@@ -181,3 +181,22 @@ fn emptiest_corner(
         _ => SeriesLabelPosition::UpperRight,
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A rising series leaves the upper-left and lower-right corners empty; the legend
+    /// takes the first of those in the order tried.
+    #[test]
+    fn legend_goes_where_no_points_are() {
+        let pts: Vec<(f64, f64)> = (0..=100).map(|i| (i as f64, i as f64)).collect();
+        let s = [Series::dots("rising", &pts)];
+        let c = emptiest_corner(&s, (0.0, 100.0), (0.0, 100.0));
+        assert!(matches!(c, SeriesLabelPosition::UpperLeft), "{c:?}");
+        let falling: Vec<(f64, f64)> = pts.iter().map(|p| (p.0, 100.0 - p.1)).collect();
+        let s = [Series::line("falling", &falling)];
+        let c = emptiest_corner(&s, (0.0, 100.0), (0.0, 100.0));
+        assert!(matches!(c, SeriesLabelPosition::UpperRight), "{c:?}");
+    }
+}
