@@ -11,13 +11,15 @@
 //! - Non-breaking T14NB3 on the fixed cylinder: the peak Fx lies within a band around the
 //!   MacCamy–Fuchs estimate with second-order kinematics (MacCamy and Fuchs 1954: C_M at
 //!   k_p a, Sharma–Dean second-order group, to the instantaneous surface), ±30%: at this
-//!   spacing the SPH crest at the focus is 8% above the second-order one (printed), the
-//!   estimate has no drag (C_D = 1 adds about 8%), and the coarse body's force is read from a
-//!   25 ms moving mean of a noisy record. Measured 1.17.
+//!   spacing the SPH crest at the focus is 3% above the second-order one (printed), the
+//!   estimate has no drag (C_D = 1 adds about 3%), and the coarse body's force is read from a
+//!   25 ms moving mean of a noisy record. Measured 1.11 at the templates' α = 0.001, the
+//!   paper's (1.17 at α = 0.01, which adds a viscous load).
 //! - Breaking T14BR1 on the hinged cylinder: its peak exceeds its own estimate (breaking adds
 //!   load the quasi-static estimate lacks; at this spacing the excess is no larger than the
 //!   non-breaking case's, which the test prints and the study's notes discuss).
-//! - Hinged T14BR1: below its natural frequency the angle follows the fluid torque
+//! - Hinged T14BR1, at α = 0.01 (at the paper's α this spacing's group does not excite the
+//!   hinge; measured, see below): below its natural frequency the angle follows the fluid torque
 //!   quasi-statically (a stiff spring driven far below resonance), and the hinge rings at its
 //!   natural frequency: the Fx spectrum's peak in the hinge band (3–12 Hz) lies within 5% of
 //!   the in-water natural frequency the bodies issue measured (7.12 Hz), the issue's check,
@@ -39,7 +41,7 @@ const F_BODIES: f64 = 7.12;
 /// The same cylinder on its spring in air (I_dry = 4.437 kg m²).
 const F_DRY: f64 = 11.84;
 
-fn flume(case: PaperCase, model: CylinderModel, coefsound: f64) -> Flume {
+fn flume(case: PaperCase, model: CylinderModel, coefsound: f64, alpha: Option<f64>) -> Flume {
     Flume {
         inlet_x: -1.0,
         outlet_x: 1.0,
@@ -47,13 +49,14 @@ fn flume(case: PaperCase, model: CylinderModel, coefsound: f64) -> Flume {
         after: 0.6,
         coefsound: Some(coefsound),
         dp: Some(DP),
+        alpha,
         ..Flume::paper(case, model)
     }
 }
 
-fn run(case: PaperCase, model: CylinderModel, coefsound: f64) -> CaseResult {
+fn run(case: PaperCase, model: CylinderModel, coefsound: f64, alpha: Option<f64>) -> CaseResult {
     let out = scratch_dir("cylinder-study");
-    let r = run_case(&flume(case, model, coefsound), &out, false).expect("the study runs");
+    let r = run_case(&flume(case, model, coefsound, alpha), &out, false).expect("the study runs");
     assert!(r.summary.error.is_none(), "{:?}", r.summary.error);
     let ob = r.summary.open_boundaries.as_ref().expect("open flume");
     assert_eq!(ob.closure_error, 0.0, "mass balance {ob:?}");
@@ -100,7 +103,7 @@ fn still_water_frequency() -> f64 {
 
 #[test]
 fn breaking_and_non_breaking_loads_and_the_hinge_response() {
-    let nb = run(PaperCase::T14NB3, CylinderModel::Fixed, 7.0);
+    let nb = run(PaperCase::T14NB3, CylinderModel::Fixed, 7.0, None);
     let ratio_nb = nb.fx_peak.0 / nb.reference.mf_second;
     assert!(
         (0.7..=1.3).contains(&ratio_nb),
@@ -109,21 +112,22 @@ fn breaking_and_non_breaking_loads_and_the_hinge_response() {
         nb.reference.mf_second
     );
     // Inertia loading leads the crest (MacCamy–Fuchs: by δ/ω, a quarter period in the long-
-    // wave limit, less with the wetted-length term); measured 0.07 s ahead.
+    // wave limit, less with the wetted-length term); measured 0.05 s ahead.
     assert!(nb.fx_peak.1 < nb.crest.1, "{:?} {:?}", nb.fx_peak, nb.crest);
     // MacCamy–Fuchs driven by the gauge's record: the SPH wave's linear load against the
-    // second-order group's (measured 0.99 here, 0.98 at c0 15), and the SPH force against
+    // second-order group's (measured 0.97 here; 0.99 at α 0.01), and the SPH force against
     // MacCamy–Fuchs of its own wave on the group's small front, where linear theory holds.
-    // That is 0.75 at this D/dp = 3 and c0 (0.84 at c0 15; 1.00 at D/dp = 4; all at α 0.01,
-    // which adds a viscous load: 0.81 at D/dp = 4 and α 0.001; docs/cylinder-study.md).
-    // The bound allows the coarse spacing's measured deficit and 10%.
+    // That is 0.651 at this D/dp = 3, c0 and the templates' α 0.001 (0.81 at D/dp = 4; at
+    // α 0.01, whose viscous load fills the front in, 0.75 here and 1.00 at D/dp = 4;
+    // docs/cylinder-study.md). The bound allows the coarse spacing's
+    // measured deficit and 10%.
     let share = nb.mf_of_eta.0 / nb.mf_of_eta.1;
     println!(
         "T14NB3 fixed: wave's share {share:.3}, front gain {:.3}",
         nb.front_gain
     );
     assert!((0.9..=1.1).contains(&share), "{:?}", nb.mf_of_eta);
-    assert!((0.65..=1.1).contains(&nb.front_gain), "{}", nb.front_gain);
+    assert!((0.58..=1.1).contains(&nb.front_gain), "{}", nb.front_gain);
 
     // The breaking case runs on the hinged cylinder only: the paper found the hinge barely
     // changes the peak force (the fixed runs are in docs/cylinder-study.md), and one 3-D run
@@ -132,9 +136,14 @@ fn breaking_and_non_breaking_loads_and_the_hinge_response() {
     // stay above the hinge band, or the spectrum peak is the fluid's, not the cylinder's (at
     // coefsound 7 the fixed cylinder shows a 6.5 Hz peak of its own; at 15 the fixed T14BR1
     // rings at 14.4 Hz, outside the band).
-    let br = run(PaperCase::T14BR1, CylinderModel::Hinged, 15.0);
+    // α = 0.01, not the templates' 0.001: at this spacing and the paper's α the group does not
+    // set the hinge ringing (measured: the band's peak at 4.45 Hz, 1.07 N, no line near 7 Hz),
+    // so the frequency check below would have nothing to read. At α = 0.01 it rings at
+    // 7.05 Hz (docs/cylinder-study.md, "Earlier runs: the CI cases").
+    let br = run(PaperCase::T14BR1, CylinderModel::Hinged, 15.0, Some(0.01));
     let ratio_br = br.fx_peak.0 / br.reference.mf_second;
-    // Measured: 1.17 (non-breaking, fixed) and 1.18 (breaking, hinged); at 3 particles per
+    // Measured: 1.11 (non-breaking, fixed, α 0.001) and 1.18 (breaking, hinged, α 0.01; 1.08
+    // at α 0.001, whose viscous load is smaller); at 3 particles per
     // diameter the group steepens but does not overturn before the cylinder, so breaking adds
     // nothing the non-breaking case lacks (docs/cylinder-study.md).
     println!("SPH / estimate: non-breaking {ratio_nb:.3}, breaking {ratio_br:.3}");

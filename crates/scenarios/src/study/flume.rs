@@ -49,7 +49,7 @@ pub struct Flume {
     pub after: f64,
     /// Speed of sound as a multiple of √(g h) (the templates: 20).
     pub coefsound: Option<f64>,
-    /// Monaghan's artificial-viscosity coefficient α (the templates: 0.01; the paper: 0.001).
+    /// Monaghan's artificial-viscosity coefficient α (the templates take the paper's 0.001).
     /// It acts on the cylinder too, as a drag-like load (docs/cylinder-study.md).
     pub alpha: Option<f64>,
     pub dp: Option<f64>,
