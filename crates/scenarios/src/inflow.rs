@@ -42,6 +42,10 @@ impl Inflow for WaveInflow {
         let v = self.wave.velocity(x, y, z - self.swl, t);
         [f * (v[0] + self.current), f * v[1], f * v[2]]
     }
+
+    fn uniform_along(&self, axis: usize) -> bool {
+        axis == 1 && !self.wave.varies_along_y()
+    }
 }
 
 fn order(o: WaveOrder) -> Order {

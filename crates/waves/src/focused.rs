@@ -297,6 +297,9 @@ impl WaveModel for FocusedGroup {
     fn acceleration(&self, x: f64, y: f64, z: f64, t: f64) -> [f64; 3] {
         self.wave.acceleration(x, y, z, t)
     }
+    fn varies_along_y(&self) -> bool {
+        self.wave.varies_along_y()
+    }
 }
 
 #[cfg(test)]

@@ -37,6 +37,13 @@ pub trait WaveModel: Send + Sync {
             (a[2] - b[2]) / (2.0 * DT),
         ]
     }
+
+    /// False when the field is the same at every y (a long-crested wave heading along x),
+    /// bit for bit: an SPH inlet across a periodic width then evaluates one buffer row per
+    /// height and copies it across. The default assumes it may vary.
+    fn varies_along_y(&self) -> bool {
+        true
+    }
 }
 
 // Forwarding impls so callers can hand over references and shared pointers without
@@ -55,6 +62,9 @@ macro_rules! forward_wave_model {
             }
             fn acceleration(&self, x: f64, y: f64, z: f64, t: f64) -> [f64; 3] {
                 (**self).acceleration(x, y, z, t)
+            }
+            fn varies_along_y(&self) -> bool {
+                (**self).varies_along_y()
             }
         }
     )*};

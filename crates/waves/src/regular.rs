@@ -216,6 +216,11 @@ impl WaveModel for RegularWave {
         self.depth
     }
 
+    // y enters only as y sin β.
+    fn varies_along_y(&self) -> bool {
+        self.dir[1] != 0.0
+    }
+
     fn elevation(&self, x: f64, y: f64, t: f64) -> f64 {
         self.surface(self.phase_at(x, y, t))
     }

@@ -562,6 +562,11 @@ impl WaveModel for SpectralWave {
         [u * self.dir[0], u * self.dir[1], w]
     }
 
+    // y enters only as y sin β.
+    fn varies_along_y(&self) -> bool {
+        self.dir[1] != 0.0
+    }
+
     fn acceleration(&self, x: f64, y: f64, z: f64, t: f64) -> [f64; 3] {
         if self.opts.stretching.needs_eta() {
             // Wheeler's mapping moves with η(t): a central difference keeps ∂z'/∂t in.

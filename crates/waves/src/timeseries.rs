@@ -556,6 +556,11 @@ impl WaveModel for TimeSeriesWave {
         [self.horizontal(x, z, t, false), 0.0, 0.0]
     }
 
+    // Sections stand along x: the record is the same across the width.
+    fn varies_along_y(&self) -> bool {
+        false
+    }
+
     fn acceleration(&self, x: f64, _y: f64, z: f64, t: f64) -> [f64; 3] {
         [self.horizontal(x, z, t, true), 0.0, 0.0]
     }

@@ -33,6 +33,13 @@ pub trait Inflow: Send + Sync {
     fn elevation(&self, t: f64, x: f64, y: f64) -> f64;
     /// Imposed velocity (m/s) at (x, y, z) and time t.
     fn velocity(&self, t: f64, x: f64, y: f64, z: f64) -> [f64; 3];
+    /// True when elevation and velocity are the same, bit for bit, at every value of
+    /// coordinate `axis` (0 = x, 1 = y): the buffer update then evaluates the rows of one
+    /// lateral position and copies them to the others (a 3-D flume's periodic width holds
+    /// many). False unless an implementation knows.
+    fn uniform_along(&self, _axis: usize) -> bool {
+        false
+    }
 }
 
 /// Still water: a level and zero velocity (a closed flume end that lets mass through).
@@ -47,6 +54,9 @@ impl Inflow for Still {
     }
     fn velocity(&self, _t: f64, _x: f64, _y: f64, _z: f64) -> [f64; 3] {
         [0.0; 3]
+    }
+    fn uniform_along(&self, _axis: usize) -> bool {
+        true
     }
 }
 

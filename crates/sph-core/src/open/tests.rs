@@ -52,6 +52,18 @@ pub(crate) fn model() -> Model {
     }
 }
 
+/// Stand-in for a step: the fluid moves with a stream of speed `u`, then the buffers update.
+fn advect_and_regenerate(ob: &OpenBoundaries, m: &Model, st: &mut State, u: f64, dt: f64) {
+    let p = &mut st.particles;
+    for i in 0..p.len() {
+        if p.kind[i] == Kind::Fluid {
+            p.pos[i][0] += u * dt;
+        }
+    }
+    st.time += dt;
+    update::regenerate(ob, m, st, None, dt);
+}
+
 fn inlet(u: f64, level: f64) -> Zone {
     let mut z = Zone::x_plane(0.0, 1.0, [0.0, 0.2], Arc::new(Uniform { u, level }));
     z.layers = 4;
@@ -70,15 +82,7 @@ fn uniform_inflow_creates_one_particle_per_dp_per_row() {
     assert_eq!(st.particles.count(Kind::Buffer), 40);
     let dt = 1e-3;
     for _ in 0..1000 {
-        // Stand-in for the step: fluid moves with the stream.
-        let p = &mut st.particles;
-        for i in 0..p.len() {
-            if p.kind[i] == Kind::Fluid {
-                p.pos[i][0] += 0.1 * dt;
-            }
-        }
-        st.time += dt;
-        update::regenerate(&ob, &m, &mut st, None, dt);
+        advect_and_regenerate(&ob, &m, &mut st, 0.1, dt);
     }
     let b = st.open.balance;
     assert!((b.created as i64 - 50).abs() <= 10, "{b:?}");
@@ -225,4 +229,60 @@ fn level_control_needs_an_imposed_velocity_and_positive_times() {
     z.level_control = Some(LevelControl { tau: 0.0, ..c });
     let e = OpenBoundaries::new(&m, vec![z]).unwrap_err();
     assert!(e.contains("tau = 0"), "{e}");
+}
+
+/// A sheared, pulsing stream under a moving level, the same at every y, which may or may not
+/// say so.
+struct Sheared {
+    says_uniform: bool,
+}
+
+impl Inflow for Sheared {
+    fn elevation(&self, t: f64, x: f64, _y: f64) -> f64 {
+        0.15 + 0.02 * (3.0 * t - 2.0 * x).sin()
+    }
+    fn velocity(&self, t: f64, x: f64, _y: f64, z: f64) -> [f64; 3] {
+        [0.1 + 0.3 * z + 0.05 * (4.0 * t + x).sin(), 0.0, 0.02 * z]
+    }
+    fn uniform_along(&self, axis: usize) -> bool {
+        self.says_uniform && axis == 1
+    }
+}
+
+/// Reference: the update itself, with every row evaluated. A 3-D buffer whose inflow says it
+/// is uniform across y copies the first lateral position's rows; the particles (positions,
+/// velocities, densities, ids, kinds), the phases and the books must come out bit for bit
+/// the same as evaluating each row, over a run that creates and moves particles.
+#[test]
+fn laterally_uniform_inflow_copies_rows_bit_for_bit() {
+    let run = |says_uniform: bool| {
+        let mut m = model();
+        m.dim = Dim::Three;
+        m.kernel = Wendland::new(m.h, 3);
+        m.mass = 1000.0 * m.dp.powi(3);
+        m.domain.max[1] = 0.1;
+        m.periodic = [false, true];
+        let mut z = Zone::x_plane(0.0, 1.0, [0.0, 0.2], Arc::new(Sheared { says_uniform }));
+        z.lateral = [0.0, 0.1];
+        z.layers = 4;
+        let ob = OpenBoundaries::new(&m, vec![z]).unwrap();
+        let mut st = State::default();
+        ob.init(&m, &mut st);
+        let dt = 2e-3;
+        for _ in 0..400 {
+            advect_and_regenerate(&ob, &m, &mut st, 0.1, dt);
+        }
+        let shared = update::laterally_shared(&ob.zones[0], &m, &ob.rows[0], &st.open.phase[0]);
+        assert_eq!(shared, says_uniform.then_some(10));
+        st
+    };
+    let (a, b) = (run(false), run(true));
+    assert!(a.open.balance.created > 0, "{:?}", a.open.balance);
+    assert_eq!(a.particles.pos, b.particles.pos);
+    assert_eq!(a.particles.vel, b.particles.vel);
+    assert_eq!(a.particles.rho, b.particles.rho);
+    assert_eq!(a.particles.id, b.particles.id);
+    assert_eq!(a.particles.kind, b.particles.kind);
+    assert_eq!(a.open.phase, b.open.phase);
+    assert_eq!(a.open.balance, b.open.balance);
 }

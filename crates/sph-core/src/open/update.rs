@@ -12,6 +12,7 @@ use crate::state::State;
 use rayon::prelude::*;
 
 /// A particle to put down: a buffer point or a newly born fluid particle.
+#[derive(Clone)]
 struct Point {
     zone: usize,
     x: [f64; 3],
@@ -22,6 +23,32 @@ struct Point {
     level: f64,
     /// Buffer id, or None for new fluid.
     id: Option<u32>,
+}
+
+/// When the zone's imposed flow is the same at every lateral position (a long-crested wave
+/// across a periodic width), the number of rows at the first lateral position: their points
+/// stand for every other position's, which differ only in the lateral coordinate. That
+/// needs the rows laid out lateral-major, the same heights and phases at each position
+/// (they are, having moved with the same velocity), and nothing sampled from the fluid per
+/// row (an imposed velocity and level). The wave model's cost then falls by the number of
+/// lateral positions: in the paper flume at dp = 0.0556 m it was 12% of the step.
+pub(super) fn laterally_shared(
+    zone: &Zone,
+    model: &Model,
+    rows: &[[f64; 2]],
+    phase: &[f64],
+) -> Option<usize> {
+    if model.dim.n() != 3
+        || zone.velocity != VelocityRule::Imposed
+        || zone.level != LevelRule::Imposed
+        || !zone.inflow.uniform_along(zone.lateral_axis())
+    {
+        return None;
+    }
+    let first = rows.first()?[0];
+    let nz = rows.iter().take_while(|r| r[0] == first).count();
+    let same = |ri: usize| rows[ri][1] == rows[ri % nz][1] && phase[ri] == phase[ri % nz];
+    (rows.len() > nz && rows.len().is_multiple_of(nz) && (nz..rows.len()).all(same)).then_some(nz)
 }
 
 /// `grid` is the grid of the step just taken (None at the start of a run: no fluid sampling,
@@ -51,76 +78,100 @@ pub(super) fn regenerate(
         });
         let levels = column_levels(zone, model, grid, p, rows, t);
         let base = open.buffer_base + ob.id_offset[zi];
-        let row_points: Vec<Vec<Point>> = open.phase[zi]
+        // One row's points; `ri` its index, `s` its phase.
+        let make_row = |ri: usize, s: &mut f64, row: [f64; 2], col_level: f64| {
+            let mut out = vec![];
+            let sampled = match (zone.velocity, grid) {
+                (VelocityRule::ZeroGradient, Some(g)) => {
+                    let inside = zone.point(row, 2.0 * model.h);
+                    Some(sample_point(model, g, p, inside).velocity)
+                }
+                (VelocityRule::ZeroGradient, None) => Some([0.0; 3]),
+                (VelocityRule::Imposed, _) => None,
+            };
+            let velocity = |x: [f64; 3], at: f64| {
+                sampled.unwrap_or_else(|| {
+                    let mut v = zone.inflow.velocity(at, x[0], x[1], x[2]);
+                    v[zone.axis] += extra;
+                    v
+                })
+            };
+            let level = |x: [f64; 3]| match zone.level {
+                LevelRule::Imposed => zone.inflow.elevation(t, x[0], x[1]),
+                LevelRule::Free => col_level,
+            };
+            let mut born = [0.0f64; 4];
+            let mut n_born = 0;
+            if dt > 0.0 {
+                // The row moves with the normal velocity at the plane, mid-step.
+                let un = velocity(zone.point(row, 0.0), t - 0.5 * dt)[zone.axis] * zone.sign;
+                *s += un * dt;
+                while *s >= model.dp {
+                    *s -= model.dp;
+                    if n_born < born.len() {
+                        born[n_born] = *s;
+                        n_born += 1;
+                    }
+                }
+                while *s < 0.0 {
+                    *s += model.dp;
+                }
+            }
+            let put = |out: &mut Vec<Point>, d: f64, id: Option<u32>| {
+                let x = zone.point(row, d);
+                let lv = level(x);
+                // A buffer point exists only under the imposed surface.
+                if x[2] >= lv {
+                    return;
+                }
+                let v = velocity(x, t);
+                out.push(Point {
+                    zone: zi,
+                    x,
+                    mirror: zone.point(row, d.abs()),
+                    v: [v[0] as f32, v[1] as f32, v[2] as f32],
+                    level: lv,
+                    id,
+                });
+            };
+            for k in 0..zone.layers {
+                let d = *s - (k + 1) as f64 * model.dp;
+                put(&mut out, d, Some(base + ri as u32 * zone.layers + k));
+            }
+            for &d in &born[..n_born] {
+                put(&mut out, d, None);
+            }
+            out
+        };
+        let phase = &mut open.phase[zi];
+        let shared = laterally_shared(zone, model, rows, phase);
+        let n_eval = shared.unwrap_or(rows.len());
+        let mut row_points: Vec<Vec<Point>> = phase[..n_eval]
             .par_iter_mut()
-            .zip(rows.par_iter().zip(levels.par_iter()))
+            .zip(rows[..n_eval].par_iter().zip(levels[..n_eval].par_iter()))
             .enumerate()
             .with_min_len(16)
-            .map(|(ri, (s, (&row, &col_level)))| {
-                let mut out = vec![];
-                let sampled = match (zone.velocity, grid) {
-                    (VelocityRule::ZeroGradient, Some(g)) => {
-                        let inside = zone.point(row, 2.0 * model.h);
-                        Some(sample_point(model, g, p, inside).velocity)
-                    }
-                    (VelocityRule::ZeroGradient, None) => Some([0.0; 3]),
-                    (VelocityRule::Imposed, _) => None,
-                };
-                let velocity = |x: [f64; 3], at: f64| {
-                    sampled.unwrap_or_else(|| {
-                        let mut v = zone.inflow.velocity(at, x[0], x[1], x[2]);
-                        v[zone.axis] += extra;
-                        v
-                    })
-                };
-                let level = |x: [f64; 3]| match zone.level {
-                    LevelRule::Imposed => zone.inflow.elevation(t, x[0], x[1]),
-                    LevelRule::Free => col_level,
-                };
-                let mut born = [0.0f64; 4];
-                let mut n_born = 0;
-                if dt > 0.0 {
-                    // The row moves with the normal velocity at the plane, mid-step.
-                    let un = velocity(zone.point(row, 0.0), t - 0.5 * dt)[zone.axis] * zone.sign;
-                    *s += un * dt;
-                    while *s >= model.dp {
-                        *s -= model.dp;
-                        if n_born < born.len() {
-                            born[n_born] = *s;
-                            n_born += 1;
-                        }
-                    }
-                    while *s < 0.0 {
-                        *s += model.dp;
-                    }
-                }
-                let put = |out: &mut Vec<Point>, d: f64, id: Option<u32>| {
-                    let x = zone.point(row, d);
-                    let lv = level(x);
-                    // A buffer point exists only under the imposed surface.
-                    if x[2] >= lv {
-                        return;
-                    }
-                    let v = velocity(x, t);
-                    out.push(Point {
-                        zone: zi,
-                        x,
-                        mirror: zone.point(row, d.abs()),
-                        v: [v[0] as f32, v[1] as f32, v[2] as f32],
-                        level: lv,
-                        id,
-                    });
-                };
-                for k in 0..zone.layers {
-                    let d = *s - (k + 1) as f64 * model.dp;
-                    put(&mut out, d, Some(base + ri as u32 * zone.layers + k));
-                }
-                for &d in &born[..n_born] {
-                    put(&mut out, d, None);
-                }
-                out
-            })
+            .map(|(ri, (s, (&row, &col_level)))| make_row(ri, s, row, col_level))
             .collect();
+        if let Some(nz) = shared {
+            let lat = zone.lateral_axis();
+            for ri in nz..rows.len() {
+                let src = ri % nz;
+                phase[ri] = phase[src];
+                let shift = (ri - src) as u32 * zone.layers;
+                let copies = row_points[src]
+                    .iter()
+                    .map(|q| {
+                        let mut c = q.clone();
+                        c.x[lat] = rows[ri][0];
+                        c.mirror[lat] = rows[ri][0];
+                        c.id = q.id.map(|id| id + shift);
+                        c
+                    })
+                    .collect();
+                row_points.push(copies);
+            }
+        }
         points.extend(row_points.into_iter().flatten());
     }
     let rho0 = model.rho0();
