@@ -157,6 +157,9 @@ pub fn build(scene: &Scene, dp: Option<f64>) -> Result<Built, crate::validate::S
             }
         }
     }
+    if ph.walls == WallKind::Mdbc {
+        crate::wall_support::check(&scene, &g, dp, h)?;
+    }
     let mut p = Particles::default();
     for (i, w) in g.walls.iter().enumerate() {
         p.push(w.pos, [0.0; 3], ph.rho0 as f32, Kind::Wall, i as u32);

@@ -20,6 +20,8 @@ pub struct Generated {
     pub fluid_top: Vec<f64>,
     /// The boundary particles of each body, in the scene's order.
     pub bodies: Vec<Vec<WallParticle>>,
+    /// The range of `walls` each of the scene's walls made, in the scene's order.
+    pub wall_spans: Vec<std::ops::Range<usize>>,
 }
 
 /// Lattice coordinates min + (i + ½) dp, i in 0..n with n = round((max − min)/dp).
@@ -47,7 +49,9 @@ fn axes(dim: u32) -> &'static [usize] {
 pub fn generate(scene: &Scene, dp: f64) -> Generated {
     let mut g = Generated::default();
     for w in &scene.walls {
+        let start = g.walls.len();
         shape(&mut g, scene, dp, w);
+        g.wall_spans.push(start..g.walls.len());
     }
     for b in &scene.bodies {
         let mut one = Generated::default();

@@ -33,5 +33,6 @@ pub mod validate;
 pub mod validate_bodies;
 pub mod validate_open;
 pub mod vtk;
+pub mod wall_support;
 pub mod wave_analysis;
 pub mod writer;

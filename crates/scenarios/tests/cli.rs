@@ -178,10 +178,12 @@ fn resolution_study_writes_its_table_and_plot() {
             "study",
             "resolution",
             "archimedes-2d",
+            // The body's faces lie on the fluid's lattice at these spacings; at 0.04 m they do
+            // not, and the scene is refused (docs/scene-format.md "How thick a wall must be").
             "--dp",
-            "0.04,0.02",
+            "0.02,0.01",
             "--until",
-            "0.15",
+            "0.08",
         ])
         .arg("--out")
         .arg(&out)
@@ -198,7 +200,7 @@ fn resolution_study_writes_its_table_and_plot() {
     );
     // The finest run is the reference: its changes are zero.
     assert!(
-        rows[2].starts_with("0.02,") && rows[2].ends_with(",0.000"),
+        rows[2].starts_with("0.01,") && rows[2].ends_with(",0.000"),
         "{}",
         rows[2]
     );
