@@ -156,8 +156,8 @@ struct Thinnest {
 
 /// Measures the wall behind each particle of the wetted face (mirror vector of one dp) along
 /// the inward normal, up to one layer past `needed`. A run of layers that reaches a particle
-/// whose ghost points out through the far side is a solid with two wetted faces: not a thin
-/// wall.
+/// whose ghost points out through a far face with water at it is a solid in the water: not a
+/// thin wall.
 fn thinnest(
     particles: &[WallParticle],
     range: std::ops::Range<usize>,
@@ -200,11 +200,13 @@ fn thinnest(
             let Some((at, gh)) = found else { break };
             if dot(gh.map(f64::from), inward) > 0.0 {
                 // Water beyond the far face too: a solid in the water, not a wall with a void
-                // behind it. A far face with no water at it is a wall's back (a bed whose
-                // bottom was not listed as dry).
+                // behind it. A far face with no water at it counts as wall like any other (a
+                // plate dry on one side, a bed whose bottom was not listed as dry).
                 let beyond: [f64; 3] = std::array::from_fn(|a| at[a] + f64::from(gh[a]));
-                solid = fluid.nearest(beyond, 0.75).is_some();
-                break;
+                if fluid.nearest(beyond, 0.75).is_some() {
+                    solid = true;
+                    break;
+                }
             }
             layers += 1;
         }

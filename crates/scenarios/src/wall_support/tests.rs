@@ -109,6 +109,19 @@ fn a_thin_bed_with_a_wetted_bottom_is_still_thin() {
     assert!(built(&json).is_err());
 }
 
+/// The plate of tests/body_loads.rs: 4 layers with water on one side only. Its far layers
+/// mirror out through the dry face, and still count as wall.
+#[test]
+fn a_plate_dry_on_one_side_counts_all_its_layers() {
+    let plate = r#"{"format":1,"name":"plate","dim":2,"dp":0.01,"end_time":0.1,
+        "physics":{"coefh":1.5,"walls":"mdbc"},
+        "fluid":[{"box":{"min":[0,0,0],"max":[0.5,0,0.4]}}],
+        "walls":[{"tank":{"min":[0,0,0],"max":[0.6,0,0.6],"layers":5}}],
+        "bodies":[{"name":"plate","mass":{"density":2000},"joint":"fixed",
+          "shape":{"box":{"min":[0.5,0,0],"max":[0.54,0,0.5],"layers":4}}}]}"#;
+    built(plate).expect("4 layers, 3 needed");
+}
+
 #[test]
 fn walls_that_rest_on_one_another_add_up() {
     built(&bed(3, 1.2, &[1, 2])).expect("1 + 2 layers make a 3-layer bed");
