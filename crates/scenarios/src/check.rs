@@ -30,6 +30,13 @@ pub fn report(b: &Built, threads: usize) -> String {
     for (body, parts) in b.scene.bodies.iter().zip(&b.bodies) {
         s += &format!("particles_body_{}: {}\n", body.name, parts.len());
     }
+    if matches!(m.walls, sph_core::WallTreatment::Mdbc { .. }) {
+        let layers = crate::wall_support::layers_needed(m.h, m.dim.n(), m.dp);
+        s += &format!(
+            "wall_layers_needed: {layers} ({:.4} m; mDBC walls thinner than this are refused)\n",
+            layers as f64 * m.dp
+        );
+    }
     s += &format!("particles_total: {n}\n");
     s += &format!("first_dt: {dt:.4e} s\n");
     s += &format!("end_time: {} s\n", b.scene.end_time);
