@@ -25,34 +25,25 @@ pub const MAX_DEFICIT: f64 = 0.001;
 /// layer of a wall, one spacing in front of a probe in the void behind it.
 const FILL_TOLERANCE: f64 = 1.1;
 
-/// Kernel sums of a fluid particle dp/2 from a flat wall on the full lattice: the whole sum,
-/// and the part behind the wall (`layers` of them; all when None).
-fn lattice_sums(kernel: &Wendland, dim: usize, dp: f64, layers: Option<usize>) -> (f64, f64) {
-    let reach = (2.0 * kernel.h / dp).ceil() as i64;
-    let vol = dp.powi(dim as i32);
-    let (mut full, mut behind) = (0.0, 0.0);
+/// The share of its kernel sum a fluid particle dp/2 from a flat wall of `layers` on the
+/// lattice misses: the lattice sites beyond the wall's last layer.
+pub fn lattice_deficit(h: f64, dim: usize, dp: f64, layers: usize) -> f64 {
+    let kernel = Wendland::new(h, dim);
+    let reach = (2.0 * h / dp).ceil() as i64;
     let lateral = if dim == 2 { 0..=0 } else { -reach..=reach };
+    let (mut full, mut beyond) = (0.0, 0.0);
     for a in -reach..=reach {
         for b in lateral.clone() {
             for c in -reach..=reach {
-                let r = dp * ((a * a + b * b + c * c) as f64).sqrt();
-                let w = kernel.w(r) * vol;
+                let w = kernel.w(dp * ((a * a + b * b + c * c) as f64).sqrt());
                 full += w;
-                if c <= -1 && layers.is_none_or(|l| -c <= l as i64) {
-                    behind += w;
+                if -c > layers as i64 {
+                    beyond += w;
                 }
             }
         }
     }
-    (full, behind)
-}
-
-/// The share of its kernel sum a fluid particle misses behind a flat wall of `layers`.
-pub fn lattice_deficit(h: f64, dim: usize, dp: f64, layers: usize) -> f64 {
-    let kernel = Wendland::new(h, dim);
-    let (full, all) = lattice_sums(&kernel, dim, dp, None);
-    let (_, some) = lattice_sums(&kernel, dim, dp, Some(layers));
-    (all - some) / full
+    beyond / full
 }
 
 /// The fewest layers of a flat wall that keep the deficit within `MAX_DEFICIT`.
