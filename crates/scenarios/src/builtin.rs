@@ -61,6 +61,10 @@ pub const SCENES: &[(&str, &str)] = &[
         include_str!("../../../scenes/waves-focused-2d.json"),
     ),
     (
+        "current-2d",
+        include_str!("../../../scenes/current-2d.json"),
+    ),
+    (
         "open-still-3d",
         include_str!("../../../scenes/open-still-3d.json"),
     ),

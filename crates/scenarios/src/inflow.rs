@@ -18,17 +18,21 @@ pub struct WaveInflow {
     pub current: f64,
 }
 
+/// ½(1 − cos πt/T_ramp) for t < T_ramp: no jump at the start, which would send a shock
+/// (and a spurious long wave) down the flume.
+fn ramp_factor(ramp: f64, t: f64) -> f64 {
+    if ramp <= 0.0 || t >= ramp {
+        1.0
+    } else if t <= 0.0 {
+        0.0
+    } else {
+        0.5 * (1.0 - (std::f64::consts::PI * t / ramp).cos())
+    }
+}
+
 impl WaveInflow {
-    /// ½(1 − cos πt/T_ramp) for t < T_ramp: no jump at the start, which would send a shock
-    /// (and a spurious long wave) down the flume.
     fn factor(&self, t: f64) -> f64 {
-        if self.ramp <= 0.0 || t >= self.ramp {
-            1.0
-        } else if t <= 0.0 {
-            0.0
-        } else {
-            0.5 * (1.0 - (std::f64::consts::PI * t / self.ramp).cos())
-        }
+        ramp_factor(self.ramp, t)
     }
 }
 
@@ -45,6 +49,28 @@ impl Inflow for WaveInflow {
 
     fn uniform_along(&self, axis: usize) -> bool {
         axis == 1 && !self.wave.varies_along_y()
+    }
+}
+
+/// A steady current of `speed` (m/s along +x) under a level surface, uniform over the depth
+/// and ramped from rest: the inflow of `inlet.current` over still water.
+pub struct SteadyCurrent {
+    pub level: f64,
+    pub speed: f64,
+    pub ramp: f64,
+}
+
+impl Inflow for SteadyCurrent {
+    fn elevation(&self, _t: f64, _x: f64, _y: f64) -> f64 {
+        self.level
+    }
+
+    fn velocity(&self, t: f64, _x: f64, _y: f64, _z: f64) -> [f64; 3] {
+        [ramp_factor(self.ramp, t) * self.speed, 0.0, 0.0]
+    }
+
+    fn uniform_along(&self, _axis: usize) -> bool {
+        true
     }
 }
 
@@ -217,6 +243,11 @@ pub fn zones(scene: &Scene, model: &Model) -> Result<Vec<Zone>, SceneError> {
     let mut out = vec![];
     if let Some(i) = &scene.inlet {
         let inflow: Arc<dyn Inflow> = match wave_model(i, model.g_abs())? {
+            None if i.current != 0.0 => Arc::new(SteadyCurrent {
+                level: i.still_water_level,
+                speed: i.current,
+                ramp: i.ramp,
+            }),
             None => Arc::new(Still {
                 level: i.still_water_level,
             }),
@@ -267,6 +298,19 @@ pub fn zones(scene: &Scene, model: &Model) -> Result<Vec<Zone>, SceneError> {
         z.density = density(o.density);
         z.velocity = match o.velocity {
             OutletVelocity::ZeroGradient => VelocityRule::ZeroGradient,
+            OutletVelocity::Radiating => {
+                let depth = o.still_water_level - o.bed;
+                // The inlet's flux U d_in leaves through this plane's depth.
+                let mean = scene
+                    .inlet
+                    .as_ref()
+                    .map_or(0.0, |i| i.current * (i.still_water_level - i.bed) / depth);
+                VelocityRule::Radiating {
+                    mean,
+                    gain: (model.g_abs() / depth).sqrt(),
+                    level: o.still_water_level,
+                }
+            }
             OutletVelocity::Still => VelocityRule::Imposed,
         };
         z.level = match o.level {

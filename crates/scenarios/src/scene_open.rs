@@ -9,6 +9,9 @@ fn eight() -> u32 {
 fn yes() -> bool {
     true
 }
+fn is_zero(v: &f64) -> bool {
+    *v == 0.0
+}
 fn components() -> usize {
     128
 }
@@ -119,6 +122,12 @@ pub struct Inlet {
     /// Seconds over which η and u rise from 0 (half a cosine); 0 = none.
     #[serde(default)]
     pub ramp: f64,
+    /// A steady current (m/s along +x, uniform over the depth) through the inlet, ramped
+    /// like a wave; only over still water (`wave: still`): waves riding on a current need the
+    /// Doppler-shifted dispersion, which the wave models do not have. The outlet must let it
+    /// leave (`velocity: zero_gradient`).
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub current: f64,
     /// Regular waves: cancel the mean mass flux of the wave (its Stokes drift through the
     /// plane) with a uniform return current, as a closed flume does, so the mean level
     /// does not rise.
@@ -148,6 +157,11 @@ pub enum OutletVelocity {
     /// lets the water drain (measured: a regular-wave flume lost 7% of its water in 15 s, the
     /// crests spilling over a still-level buffer), so it is not the default.
     ZeroGradient,
+    /// u = U + √(g/d) (η − still_water_level), uniform over the depth, with η the fluid's
+    /// surface next to the plane (needs `level: free`) and U the inlet's current carried to
+    /// this depth: the linear long-wave radiation condition, which passes a long wave out
+    /// (a surge, a current's start-up) instead of reflecting it back up the flume.
+    Radiating,
     /// Zero: behind a damping zone the outlet only trims the level to the still-water level.
     #[default]
     Still,

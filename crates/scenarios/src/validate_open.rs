@@ -1,7 +1,7 @@
 //! Range checks of the `inlet` and `outlet` sections and of velocity-profile gauges.
 
 use crate::scene::{Gauge, Scene};
-use crate::scene_open::WaveSpec;
+use crate::scene_open::{Inlet, OutletLevel, OutletVelocity, WaveSpec};
 use crate::validate::{range, SceneError};
 
 /// The checks shared by inlets and outlets: position, layers and vertical range.
@@ -36,6 +36,63 @@ fn plane(
     )
 }
 
+/// `inlet.current`: subcritical and slow enough for weak compressibility, over still water,
+/// and with an outlet that lets it leave (a still outlet would dam it up).
+fn current(s: &Scene, i: &Inlet) -> Result<(), SceneError> {
+    let u = i.current;
+    let g = s.physics.g_abs();
+    let depth = i.still_water_level - i.bed;
+    let shallow = (g * depth).sqrt();
+    // The fluid's height, the default reference for c0, is the inlet's depth in a flume.
+    let c0 = s
+        .physics
+        .c0
+        .unwrap_or_else(|| s.physics.coefsound * (g * s.physics.h_ref.unwrap_or(depth)).sqrt());
+    let most = shallow.min(0.1 * c0);
+    range(
+        "inlet.current",
+        u,
+        (0.0..most).contains(&u),
+        &format!(
+            "0 ≤ current < {most:.3} m/s: below √(g d) = {shallow:.3} m/s (a supercritical flow \
+             cannot be held by the outlet downstream) and c0/10 = {:.3} m/s (weak \
+             compressibility)",
+            0.1 * c0
+        ),
+    )?;
+    if u == 0.0 {
+        return Ok(());
+    }
+    if !matches!(i.wave, WaveSpec::Still) {
+        return Err(SceneError::Range {
+            field: "inlet.current".into(),
+            value: u.to_string(),
+            allowed: "0 unless inlet.wave is `still`: waves riding on a current need the \
+                      Doppler-shifted dispersion, which the wave models do not have"
+                .into(),
+        });
+    }
+    match &s.outlet {
+        Some(o) if o.velocity != OutletVelocity::Still => Ok(()),
+        Some(o) => Err(SceneError::Range {
+            field: "outlet.velocity".into(),
+            value: format!("{:?}", o.velocity).to_lowercase(),
+            allowed: format!(
+                "radiating or zero_gradient while inlet.current = {u} m/s: a still outlet dams \
+                 the current up"
+            ),
+        }),
+        None => Err(SceneError::Range {
+            field: "outlet".into(),
+            value: "none".into(),
+            allowed: format!(
+                "an outlet with velocity radiating or zero_gradient to let inlet.current = \
+                 {u} m/s leave"
+            ),
+        }),
+    }
+}
+
 pub fn validate(s: &Scene) -> Result<(), SceneError> {
     if let Some(i) = &s.inlet {
         plane(
@@ -53,6 +110,7 @@ pub fn validate(s: &Scene) -> Result<(), SceneError> {
             i.ramp >= 0.0 && i.ramp <= s.end_time,
             "0 ≤ ramp ≤ end_time (s)",
         )?;
+        current(s, i)?;
         if let Some(c) = &i.level_control {
             for (f, v) in [("tau", c.tau), ("filter", c.filter)] {
                 range(
@@ -124,6 +182,15 @@ pub fn validate(s: &Scene) -> Result<(), SceneError> {
             o.still_water_level,
             o.z_max,
         )?;
+        if o.velocity == OutletVelocity::Radiating && o.level != OutletLevel::Free {
+            return Err(SceneError::Range {
+                field: "outlet.level".into(),
+                value: format!("{:?}", o.level).to_lowercase(),
+                allowed: "free with velocity radiating: the condition reads the fluid's own \
+                          surface at the plane"
+                    .into(),
+            });
+        }
         if let Some(i) = &s.inlet {
             range(
                 "outlet.x",
@@ -200,6 +267,83 @@ mod tests {
                "fluid": [{{"box": {{"min": [0, 0, 0], "max": [2, 0, 1]}}}}],
                "inlet": {inlet}}}"#
         )
+    }
+
+    /// A current is refused where it cannot be modelled or could not leave, naming the field.
+    #[test]
+    fn current_errors_name_the_field() {
+        let fluid = r#"{"format": 1, "name": "t", "dim": 2, "dp": 0.05, "end_time": 1,
+               "physics": {"coefsound": 10},
+               "fluid": [{"box": {"min": [0, 0, 0], "max": [2, 0, 0.5]}}],"#;
+        let inlet = |current: &str, wave: &str| {
+            format!(
+                r#""inlet": {{"x": 0, "bed": 0, "still_water_level": 0.5, "z_max": 0.7,
+                   "current": {current}, "wave": {wave}}}"#
+            )
+        };
+        let outlet = |velocity: &str, level: &str| {
+            format!(
+                r#", "outlet": {{"x": 2, "bed": 0, "still_water_level": 0.5, "z_max": 0.7,
+                   "velocity": "{velocity}", "level": "{level}"}}"#
+            )
+        };
+        let still = "\"still\"";
+        let ok = format!(
+            "{fluid}{}{}}}",
+            inlet("0.2", still),
+            outlet("radiating", "free")
+        );
+        parse(&ok).expect("a current over still water with a radiating outlet");
+        let wave = r#"{"regular": {"height": 0.05, "period": 1.2}}"#;
+        for (bad, field) in [
+            (
+                format!(
+                    "{fluid}{}{}}}",
+                    inlet("0.2", wave),
+                    outlet("radiating", "free")
+                ),
+                "inlet.current",
+            ),
+            // √(g d) = 2.21 m/s at this depth.
+            (
+                format!(
+                    "{fluid}{}{}}}",
+                    inlet("2.5", still),
+                    outlet("radiating", "free")
+                ),
+                "inlet.current",
+            ),
+            (
+                format!(
+                    "{fluid}{}{}}}",
+                    inlet("-0.1", still),
+                    outlet("radiating", "free")
+                ),
+                "inlet.current",
+            ),
+            (
+                format!(
+                    "{fluid}{}{}}}",
+                    inlet("0.2", still),
+                    outlet("still", "free")
+                ),
+                "outlet.velocity",
+            ),
+            (format!("{fluid}{}}}", inlet("0.2", still)), "outlet"),
+            (
+                format!(
+                    "{fluid}{}{}}}",
+                    inlet("0.2", still),
+                    outlet("radiating", "still")
+                ),
+                "outlet.level",
+            ),
+        ] {
+            match parse(&bad) {
+                Err(SceneError::Range { field: f, .. }) => assert_eq!(f, field, "{bad}"),
+                other => panic!("{bad}: {other:?}"),
+            }
+        }
     }
 
     /// Bad inlet values are refused with the field, the value and the allowed range.

@@ -14,6 +14,7 @@
 
 mod balance;
 mod density;
+mod radiating;
 mod update;
 mod zone;
 

@@ -77,6 +77,12 @@ pub(super) fn regenerate(
             zone.sign * c.current(*d, model.dp.powi(model.dim.n() as i32))
         });
         let levels = column_levels(zone, model, grid, p, rows, t);
+        let radiated = match zone.velocity {
+            VelocityRule::Radiating { level, .. } => grid
+                .and_then(|_| super::radiating::surface(zone, model, p))
+                .unwrap_or(level),
+            _ => f64::NAN,
+        };
         let base = open.buffer_base + ob.id_offset[zi];
         // One row's points; `ri` its index, `s` its phase.
         let make_row = |ri: usize, s: &mut f64, row: [f64; 2], col_level: f64| {
@@ -87,6 +93,11 @@ pub(super) fn regenerate(
                     Some(sample_point(model, g, p, inside).velocity)
                 }
                 (VelocityRule::ZeroGradient, None) => Some([0.0; 3]),
+                (VelocityRule::Radiating { mean, gain, level }, _) => {
+                    let mut v = [0.0; 3];
+                    v[zone.axis] = -zone.sign * (mean + gain * (radiated - level));
+                    Some(v)
+                }
                 (VelocityRule::Imposed, _) => None,
             };
             let velocity = |x: [f64; 3], at: f64| {

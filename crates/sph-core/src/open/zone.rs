@@ -5,13 +5,19 @@ use crate::model::Model;
 use std::sync::Arc;
 
 /// What velocity the buffer takes.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub enum VelocityRule {
     /// The inflow's velocity at each buffer point.
     Imposed,
     /// The fluid's velocity 2h inside the plane, row by row (an outlet that lets the flow
     /// leave as it comes).
     ZeroGradient,
+    /// A uniform outward velocity `mean + gain (η − level)`, with η the fluid's mean surface
+    /// just inside the plane (from its volume, `radiating::surface`): the linear long-wave radiation
+    /// condition, for which a wave leaving the plane carries u' = √(g/d) η' (gain = √(g/d)),
+    /// so the plane passes it out instead of reflecting it as a fixed velocity or a fixed
+    /// level would. `mean` is the steady outflow (a current's speed).
+    Radiating { mean: f64, gain: f64, level: f64 },
 }
 
 /// Where the buffer's free surface is.

@@ -1,0 +1,110 @@
+//! A steady current through the open flume: `current-2d`, a 0.5 m deep flume 4 m long with
+//! an inlet imposing U = 0.2 m/s over still water and a radiating outlet (docs/waves.md
+//! "A steady current").
+//!
+//! References and tolerances:
+//! - continuity: in steady flow the discharge is the same at every section, so the flux
+//!   ∫ u dz at mid-flume, averaged over t = 5–10 s, must be the inlet's U d. Within 5%: the
+//!   profile is sampled every dp/2 and cut at the volume level, and at 10 particles over the
+//!   depth the bed's no-slip boundary layer is resolved by three or four of them (measured:
+//!   −0.9%). This one does not tell the outlets apart: averaged over the sloshing a
+//!   zero-gradient outlet leaves (below), the discharge is −2.8%;
+//! - radiation: starting the current sends a surge of height U d / √(g d) = 4.5 cm down the
+//!   flume (long-wave continuity). An outlet that reflects it keeps it sloshing between the
+//!   planes (measured with a zero-gradient outlet: 7 cm from trough to crest, period
+//!   4 L / √(g d) = 7 s, still sloshing at 10 s; its mean depth ranged over 34 mm in
+//!   t = 5–10 s). The mean depth's range over t = 5–10 s must stay below a quarter of the
+//!   surge, 11 mm (measured: 7.9 mm);
+//! - the level holds: the mean depth over t = 5–10 s within 1% of the initial one (measured
+//!   +0.8%; −5.7% with the zero-gradient outlet), and the net change of water over the run
+//!   within 2% (measured +0.9%, most of it the surge's passage); the mass balance closes
+//!   exactly.
+//!
+//! Reduced for CI: dp = 0.05 m (the scene's own is 0.025 m), the scene's 10 s.
+
+use spindrift_tests::*;
+
+const U: f64 = 0.2;
+const DEPTH: f64 = 0.5;
+
+/// ∫ u dz from the bed to `eta` over one profile's samples (z ascending), by trapezoids, the
+/// last sample's u carried to the surface.
+fn flux(samples: &[(f64, f64)], eta: f64) -> f64 {
+    let below: Vec<_> = samples.iter().filter(|s| s.0 <= eta).collect();
+    let mut q = 0.0;
+    for w in below.windows(2) {
+        q += 0.5 * (w[0].1 + w[1].1) * (w[1].0 - w[0].0);
+    }
+    let last = below.last().expect("samples under the surface");
+    q + last.1 * (eta - last.0)
+}
+
+#[test]
+fn steady_current_keeps_its_discharge_and_level_and_radiates_its_surge() {
+    let s = builtin("current-2d");
+    let (r, dir) = run_scene_dir(&s, Some(0.05), None, "current");
+    assert!(r.instability.is_none(), "{:?}", r.instability);
+    let b = r.summary.open_boundaries.clone().expect("balance");
+    println!("{b:?}");
+    assert_eq!(b.closure_error, 0.0);
+    assert!(b.net_change.abs() < 0.02, "net change {}", b.net_change);
+
+    let depth = series(&r, "depth_0_4");
+    let d0 = depth[0].1[0];
+    let late: Vec<f64> = depth
+        .iter()
+        .filter(|(t, _)| *t >= 5.0)
+        .map(|(_, v)| v[0])
+        .collect();
+    let mean = late.iter().sum::<f64>() / late.len() as f64;
+    let range = late.iter().cloned().fold(f64::MIN, f64::max)
+        - late.iter().cloned().fold(f64::MAX, f64::min);
+    let surge = U * DEPTH / (9.81 * DEPTH).sqrt();
+    println!(
+        "mean depth {d0:.4} → {mean:.4} m over 5–10 s ({:+.2}%), range {:.1} mm, surge {:.1} mm",
+        100.0 * (mean / d0 - 1.0),
+        1e3 * range,
+        1e3 * surge
+    );
+    assert!(
+        (mean / d0 - 1.0).abs() < 0.01,
+        "mean depth {mean} against {d0}"
+    );
+    assert!(
+        range < 0.25 * surge,
+        "level range {range} m against surge {surge} m"
+    );
+
+    let text = std::fs::read_to_string(dir.join("gauges/u_2_profile.csv")).expect("profile");
+    let mut profiles: Vec<(f64, Vec<(f64, f64)>)> = vec![];
+    for line in text.lines().skip(1) {
+        let v: Vec<f64> = line
+            .split(',')
+            .map(|x| x.parse().expect("number"))
+            .collect();
+        match profiles.last_mut() {
+            Some((t, p)) if *t == v[0] => p.push((v[1], v[2])),
+            _ => profiles.push((v[0], vec![(v[1], v[2])])),
+        }
+    }
+    assert_eq!(profiles.len(), 11, "profiles at t = 5, 5.5, …, 10 s");
+    let eta_at = |t: f64| {
+        depth
+            .iter()
+            .min_by(|a, b| (a.0 - t).abs().total_cmp(&(b.0 - t).abs()))
+            .expect("depth samples")
+            .1[0]
+    };
+    let q: Vec<f64> = profiles.iter().map(|(t, p)| flux(p, eta_at(*t))).collect();
+    let q_mean = q.iter().sum::<f64>() / q.len() as f64;
+    println!(
+        "discharge at x = 2 m: {q_mean:.4} m²/s against U d = {:.4} ({:+.1}%); each: {q:.4?}",
+        U * DEPTH,
+        100.0 * (q_mean / (U * DEPTH) - 1.0)
+    );
+    assert!(
+        (q_mean / (U * DEPTH) - 1.0).abs() < 0.05,
+        "discharge {q_mean} against {}",
+        U * DEPTH
+    );
+}
