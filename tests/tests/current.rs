@@ -7,17 +7,17 @@
 //!   ∫ u dz at mid-flume, averaged over t = 5–10 s, must be the inlet's U d. Within 5%: the
 //!   profile is sampled every dp/2 and cut at the volume level, and at 10 particles over the
 //!   depth the bed's no-slip boundary layer is resolved by three or four of them (measured:
-//!   −0.9%). This one does not tell the outlets apart: averaged over the sloshing a
+//!   −0.3%). This one does not tell the outlets apart: averaged over the sloshing a
 //!   zero-gradient outlet leaves (below), the discharge is −2.8%;
 //! - radiation: starting the current sends a surge of height U d / √(g d) = 4.5 cm down the
 //!   flume (long-wave continuity). An outlet that reflects it keeps it sloshing between the
 //!   planes (measured with a zero-gradient outlet: 7 cm from trough to crest, period
-//!   4 L / √(g d) = 7 s, still sloshing at 10 s; its mean depth ranged over 34 mm in
-//!   t = 5–10 s). The mean depth's range over t = 5–10 s must stay below a quarter of the
-//!   surge, 11 mm (measured: 7.9 mm);
+//!   4 L / √(g d) = 7 s, still sloshing at 10 s: its mean depth, averaged over each 0.5 s
+//!   of t = 5–10 s, ranged over 26 mm). That range must stay below a tenth of the surge,
+//!   4.5 mm, the issue's bound on a wave flume's reflection (measured: 1.2 mm);
 //! - the level holds: the mean depth over t = 5–10 s within 1% of the initial one (measured
-//!   +0.8%; −5.7% with the zero-gradient outlet), and the net change of water over the run
-//!   within 2% (measured +0.9%, most of it the surge's passage); the mass balance closes
+//!   +0.3%; −5.7% with the zero-gradient outlet), and the net change of water over the run
+//!   within 2% (measured +0.75%, most of it the surge's passage); the mass balance closes
 //!   exactly.
 //!
 //! Reduced for CI: dp = 0.05 m (the scene's own is 0.025 m), the scene's 10 s.
@@ -57,11 +57,25 @@ fn steady_current_keeps_its_discharge_and_level_and_radiates_its_surge() {
         .map(|(_, v)| v[0])
         .collect();
     let mean = late.iter().sum::<f64>() / late.len() as f64;
-    let range = late.iter().cloned().fold(f64::MIN, f64::max)
-        - late.iter().cloned().fold(f64::MAX, f64::min);
+    // Means over 0.5 s: the sloshing's 7 s period passes, the one-particle jolts of the
+    // strip's count as particles cross the planes (±4 mm single samples) do not.
+    let halves: Vec<f64> = (0..10)
+        .map(|k| {
+            let (a, b) = (5.0 + 0.5 * k as f64, 5.5 + 0.5 * k as f64);
+            let w: Vec<f64> = depth
+                .iter()
+                .filter(|(t, _)| (a..b).contains(t))
+                .map(|(_, v)| v[0])
+                .collect();
+            w.iter().sum::<f64>() / w.len() as f64
+        })
+        .collect();
+    let range = halves.iter().cloned().fold(f64::MIN, f64::max)
+        - halves.iter().cloned().fold(f64::MAX, f64::min);
     let surge = U * DEPTH / (9.81 * DEPTH).sqrt();
     println!(
-        "mean depth {d0:.4} → {mean:.4} m over 5–10 s ({:+.2}%), range {:.1} mm, surge {:.1} mm",
+        "mean depth {d0:.4} → {mean:.4} m over 5–10 s ({:+.2}%), range of its 0.5 s means \
+         {:.1} mm, surge {:.1} mm",
         100.0 * (mean / d0 - 1.0),
         1e3 * range,
         1e3 * surge
@@ -71,7 +85,7 @@ fn steady_current_keeps_its_discharge_and_level_and_radiates_its_surge() {
         "mean depth {mean} against {d0}"
     );
     assert!(
-        range < 0.25 * surge,
+        range < 0.1 * surge,
         "level range {range} m against surge {surge} m"
     );
 

@@ -1,8 +1,14 @@
 //! The surface a radiating outlet reads: the mean water depth just inside its plane, from the
-//! fluid's volume rather than from a kernel-sum surface search. A surface search reads a
-//! lattice at rest a fraction of dp high (measured: +0.011 m at dp = 0.05 m), and the
-//! radiation condition turns every metre of level error into √(g/d) m/s of outflow, so a
-//! biased level would drain the flume until the search read the still level.
+//! fluid's mass rather than from a kernel-sum surface search. The radiation condition turns
+//! every metre of level error into √(g/d) m/s of outflow, so a biased level drains or fills
+//! the flume until the reading is the still level:
+//! - a surface search reads a lattice at rest a fraction of dp high (measured: +0.011 m at
+//!   dp = 0.05 m), and drained the flume by 1 cm;
+//! - the volume Σ m/ρ reads it low by the water's mean hydrostatic compression, ρ0 g d / 2B
+//!   of the depth (0.5% at c0 = 10 √(g d), four times that at 5 √(g d)), and filled it by
+//!   2.4 mm at c0 = 10 √(g d);
+//! - the mass Σ m/ρ0 is what sets the still level in the first place (the fluid blocks and
+//!   the buffers lay one particle per dp of depth), so it reads a resting lattice exactly.
 
 use super::Zone;
 use crate::model::Model;
@@ -14,7 +20,8 @@ const STRIP_H: f64 = 4.0;
 
 /// The water surface (absolute z) next to the plane, or None when no fluid lies there.
 ///
-/// Each fluid particle at depth d inside the plane adds its volume m/ρ with the weight
+/// Each fluid particle at depth d inside the plane adds its incompressible volume m/ρ0 with
+/// the weight
 /// (2/w) sin²(π d / w) over the strip 0 ≤ d < w: a window whose integral is one, so the sum
 /// is the depth (per unit width in 3-D), and which is zero at both edges, so a particle
 /// entering or leaving the strip does not jolt it.
@@ -27,7 +34,7 @@ pub fn surface(zone: &Zone, model: &Model, p: &Particles) -> Option<f64> {
         1.0
     };
     let lat = zone.lateral_axis();
-    let mut depth = 0.0;
+    let mut weight = 0.0;
     let mut any = false;
     for i in 0..p.len() {
         if p.kind[i] != Kind::Fluid {
@@ -42,10 +49,10 @@ pub fn surface(zone: &Zone, model: &Model, p: &Particles) -> Option<f64> {
             continue;
         }
         let s = (std::f64::consts::PI * d / w).sin();
-        depth += model.mass / p.rho[i] as f64 * 2.0 / w * s * s;
+        weight += s * s;
         any = true;
     }
-    any.then(|| zone.z[0] + depth / width)
+    any.then(|| zone.z[0] + model.mass / model.rho0() * 2.0 / w * weight / width)
 }
 
 #[cfg(test)]
@@ -55,7 +62,7 @@ mod tests {
     use crate::open::Still;
     use std::sync::Arc;
 
-    /// A lattice of still water at ρ0, dp/2 off the bed, reads its own depth to a fraction of
+    /// A lattice of still water, dp/2 off the bed, reads its own depth to a fraction of
     /// a per cent wherever its nearest particle lies between the plane and dp inside it (as
     /// fluid flowing out through the plane does), where a surface search reads it high by
     /// about dp/4. A lattice that stops short of the plane by more (nearest particle at
@@ -73,7 +80,9 @@ mod tests {
                 for iz in 0..nz {
                     let x = 1.0 - (ix as f64 + 0.5 + shift) * dp;
                     let z = (iz as f64 + 0.5) * dp;
-                    p.push([x, 0.0, z], [0.0; 3], 1000.0, Kind::Fluid, 0);
+                    // Compressed as under its own weight: the reading must not see it.
+                    let rho = 1000.0 * (1.0 + 0.02 * (depth - z) / depth);
+                    p.push([x, 0.0, z], [0.0; 3], rho as f32, Kind::Fluid, 0);
                 }
             }
             let eta = surface(&zone, &m, &p).expect("fluid at the plane");
