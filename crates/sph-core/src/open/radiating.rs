@@ -21,10 +21,9 @@ const STRIP_H: f64 = 4.0;
 /// The water surface (absolute z) next to the plane, or None when no fluid lies there.
 ///
 /// Each fluid particle at depth d inside the plane adds its incompressible volume m/ρ0 with
-/// the weight
-/// (2/w) sin²(π d / w) over the strip 0 ≤ d < w: a window whose integral is one, so the sum
-/// is the depth (per unit width in 3-D), and which is zero at both edges, so a particle
-/// entering or leaving the strip does not jolt it.
+/// the weight (2/w) sin²(π d / w) over the strip 0 ≤ d < w: a window whose integral is one,
+/// so the sum is the depth (per unit width in 3-D), and which is zero at both edges, so a
+/// particle entering or leaving the strip does not jolt it.
 pub fn surface(zone: &Zone, model: &Model, p: &Particles) -> Option<f64> {
     let w = STRIP_H * model.h;
     let dim3 = model.dim.n() == 3;
@@ -68,7 +67,7 @@ mod tests {
     /// about dp/4. A lattice that stops short of the plane by more (nearest particle at
     /// 1.25 dp) reads 0.6% low.
     #[test]
-    fn reads_the_depth_of_a_lattice_from_its_volume() {
+    fn reads_the_depth_of_a_compressed_lattice_from_its_mass() {
         let m = model();
         let dp = m.dp;
         let depth = 0.3;
