@@ -54,8 +54,7 @@ pub fn build(scene: &Scene, dp: Option<f64>) -> Result<Built, crate::validate::S
         None => ph.coefh * (dim.n() as f64).sqrt() * dp,
     };
     let gabs = ph.g_abs();
-    let h_ref = ph.h_ref.unwrap_or_else(|| Built::fluid_height(&g, dp));
-    let c0 = ph.c0.unwrap_or(ph.coefsound * (gabs * h_ref).sqrt());
+    let c0 = ph.sound_speed(Built::fluid_height(&g, dp));
     let eos = match ph.eos {
         EosKind::Linear => Eos::Linear { rho0: ph.rho0, c0 },
         EosKind::Tait => Eos::Tait {

@@ -123,6 +123,14 @@ impl Physics {
     pub fn g_abs(&self) -> f64 {
         self.gravity.iter().map(|v| v * v).sum::<f64>().sqrt()
     }
+
+    /// c0 (m/s): the given one, else coefsound √(g h_ref), with `fluid_height` standing in
+    /// for an absent h_ref.
+    pub fn sound_speed(&self, fluid_height: f64) -> f64 {
+        self.c0.unwrap_or_else(|| {
+            self.coefsound * (self.g_abs() * self.h_ref.unwrap_or(fluid_height)).sqrt()
+        })
+    }
 }
 
 impl Default for Physics {

@@ -44,10 +44,7 @@ fn current(s: &Scene, i: &Inlet) -> Result<(), SceneError> {
     let depth = i.still_water_level - i.bed;
     let shallow = (g * depth).sqrt();
     // The fluid's height, the default reference for c0, is the inlet's depth in a flume.
-    let c0 = s
-        .physics
-        .c0
-        .unwrap_or_else(|| s.physics.coefsound * (g * s.physics.h_ref.unwrap_or(depth)).sqrt());
+    let c0 = s.physics.sound_speed(depth);
     let most = shallow.min(0.1 * c0);
     range(
         "inlet.current",
