@@ -7,17 +7,17 @@
 //!   ∫ u dz at mid-flume, averaged over t = 5–10 s, must be the inlet's U d. Within 5%: the
 //!   profile is sampled every dp/2 and cut at the volume level, and at 10 particles over the
 //!   depth the bed's no-slip boundary layer is resolved by three or four of them (measured:
-//!   −0.3%). This one does not tell the outlets apart: averaged over the sloshing a
+//!   −1.6%). This one does not tell the outlets apart: averaged over the sloshing a
 //!   zero-gradient outlet leaves (below), the discharge is −2.8%;
 //! - radiation: starting the current sends a surge of height U d / √(g d) = 4.5 cm down the
 //!   flume (long-wave continuity). An outlet that reflects it keeps it sloshing between the
 //!   planes (measured with a zero-gradient outlet: 7 cm from trough to crest, period
 //!   4 L / √(g d) = 7 s, still sloshing at 10 s: its mean depth, averaged over each 0.5 s
 //!   of t = 5–10 s, ranged over 26 mm). That range must stay below a tenth of the surge,
-//!   4.5 mm, the bound on a wave flume's reflection (measured: 1.2 mm);
+//!   4.5 mm, the bound on a wave flume's reflection (measured: 1.3 mm);
 //! - the level holds: the mean depth over t = 5–10 s within 1% of the initial one (measured
-//!   +0.3%; −5.7% with the zero-gradient outlet), and the net change of water over the run
-//!   within 2% (measured +0.75%, most of it the surge's passage); the mass balance closes
+//!   +0.15%; −5.7% with the zero-gradient outlet), and the net change of water over the run
+//!   within 2% (measured +0.4%, most of it the surge's passage); the mass balance closes
 //!   exactly.
 //!
 //! Reduced for CI: dp = 0.05 m (the scene's own is 0.025 m), the scene's 10 s.

@@ -4,7 +4,9 @@
 use crate::scene::Scene;
 use crate::scene_open::{BufferDensity, Inlet, OutletLevel, OutletVelocity, WaveOrder, WaveSpec};
 use crate::validate::SceneError;
-use sph_core::open::{DensityRule, LevelControl, LevelRule, Still, VelocityRule, Zone};
+use sph_core::open::{
+    ramp_factor, DensityRule, LevelControl, LevelRule, Still, VelocityRule, Zone,
+};
 use sph_core::{Inflow, Model};
 use std::sync::Arc;
 use waves::{FocusedGroup, Order, PaperCase, RegularWave, TimeSeriesWave, WaveModel};
@@ -16,18 +18,6 @@ pub struct WaveInflow {
     pub swl: f64,
     pub ramp: f64,
     pub current: f64,
-}
-
-/// ½(1 − cos πt/T_ramp) for t < T_ramp: no jump at the start, which would send a shock
-/// (and a spurious long wave) down the flume.
-fn ramp_factor(ramp: f64, t: f64) -> f64 {
-    if ramp <= 0.0 || t >= ramp {
-        1.0
-    } else if t <= 0.0 {
-        0.0
-    } else {
-        0.5 * (1.0 - (std::f64::consts::PI * t / ramp).cos())
-    }
 }
 
 impl WaveInflow {
@@ -307,6 +297,7 @@ pub fn zones(scene: &Scene, model: &Model) -> Result<Vec<Zone>, SceneError> {
                     .map_or(0.0, |i| i.current * (i.still_water_level - i.bed) / depth);
                 VelocityRule::Radiating {
                     mean,
+                    ramp: scene.inlet.as_ref().map_or(0.0, |i| i.ramp),
                     gain: (model.g_abs() / depth).sqrt(),
                     level: o.still_water_level,
                 }

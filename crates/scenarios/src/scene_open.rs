@@ -159,7 +159,7 @@ pub enum OutletVelocity {
     ZeroGradient,
     /// u = U + √(g/d) (η − still_water_level), uniform over the depth, with η the fluid's
     /// surface next to the plane (needs `level: free`) and U the inlet's current carried to
-    /// this depth: the linear long-wave radiation condition, which passes a long wave out
+    /// this depth and ramped with it: the linear long-wave radiation condition, which passes a long wave out
     /// (a surge, a current's start-up) instead of reflecting it back up the flume.
     Radiating,
     /// Zero: behind a damping zone the outlet only trims the level to the still-water level.

@@ -43,6 +43,18 @@ pub trait Inflow: Send + Sync {
     }
 }
 
+/// ½(1 − cos πt/T_ramp) for t < T_ramp: no jump at the start, which would send a shock
+/// (and a spurious long wave) down the flume.
+pub fn ramp_factor(ramp: f64, t: f64) -> f64 {
+    if ramp <= 0.0 || t >= ramp {
+        1.0
+    } else if t <= 0.0 {
+        0.0
+    } else {
+        0.5 * (1.0 - (std::f64::consts::PI * t / ramp).cos())
+    }
+}
+
 /// Still water: a level and zero velocity (a closed flume end that lets mass through).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Still {

@@ -93,9 +93,18 @@ pub(super) fn regenerate(
                     Some(sample_point(model, g, p, inside).velocity)
                 }
                 (VelocityRule::ZeroGradient, None) => Some([0.0; 3]),
-                (VelocityRule::Radiating { mean, gain, level }, _) => {
+                (
+                    VelocityRule::Radiating {
+                        mean,
+                        ramp,
+                        gain,
+                        level,
+                    },
+                    _,
+                ) => {
                     let mut v = [0.0; 3];
-                    v[zone.axis] = -zone.sign * (mean + gain * (radiated - level));
+                    let steady = mean * super::ramp_factor(ramp, t);
+                    v[zone.axis] = -zone.sign * (steady + gain * (radiated - level));
                     Some(v)
                 }
                 (VelocityRule::Imposed, _) => None,

@@ -16,8 +16,14 @@ pub enum VelocityRule {
     /// just inside the plane (from its mass, `radiating::surface`): the linear long-wave radiation
     /// condition, for which a wave leaving the plane carries u' = √(g/d) η' (gain = √(g/d)),
     /// so the plane passes it out instead of reflecting it as a fixed velocity or a fixed
-    /// level would. `mean` is the steady outflow (a current's speed).
-    Radiating { mean: f64, gain: f64, level: f64 },
+    /// level would. `mean` is the steady outflow (a current's speed), grown over `ramp`
+    /// seconds as the inflow that feeds it is.
+    Radiating {
+        mean: f64,
+        ramp: f64,
+        gain: f64,
+        level: f64,
+    },
 }
 
 /// Where the buffer's free surface is.
