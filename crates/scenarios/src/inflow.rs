@@ -20,19 +20,13 @@ pub struct WaveInflow {
     pub current: f64,
 }
 
-impl WaveInflow {
-    fn factor(&self, t: f64) -> f64 {
-        ramp_factor(self.ramp, t)
-    }
-}
-
 impl Inflow for WaveInflow {
     fn elevation(&self, t: f64, x: f64, y: f64) -> f64 {
-        self.swl + self.factor(t) * self.wave.elevation(x, y, t)
+        self.swl + ramp_factor(self.ramp, t) * self.wave.elevation(x, y, t)
     }
 
     fn velocity(&self, t: f64, x: f64, y: f64, z: f64) -> [f64; 3] {
-        let f = self.factor(t);
+        let f = ramp_factor(self.ramp, t);
         let v = self.wave.velocity(x, y, z - self.swl, t);
         [f * (v[0] + self.current), f * v[1], f * v[2]]
     }
@@ -290,14 +284,13 @@ pub fn zones(scene: &Scene, model: &Model) -> Result<Vec<Zone>, SceneError> {
             OutletVelocity::ZeroGradient => VelocityRule::ZeroGradient,
             OutletVelocity::Radiating => {
                 let depth = o.still_water_level - o.bed;
-                // The inlet's flux U d_in leaves through this plane's depth.
-                let mean = scene
-                    .inlet
-                    .as_ref()
-                    .map_or(0.0, |i| i.current * (i.still_water_level - i.bed) / depth);
+                // The inlet's flux U d_in leaves through this plane's depth, ramped with it.
+                let (mean, ramp) = scene.inlet.as_ref().map_or((0.0, 0.0), |i| {
+                    (i.current * (i.still_water_level - i.bed) / depth, i.ramp)
+                });
                 VelocityRule::Radiating {
                     mean,
-                    ramp: scene.inlet.as_ref().map_or(0.0, |i| i.ramp),
+                    ramp,
                     gain: (model.g_abs() / depth).sqrt(),
                     level: o.still_water_level,
                 }

@@ -125,7 +125,7 @@ pub struct Inlet {
     /// A steady current (m/s along +x, uniform over the depth) through the inlet, ramped
     /// like a wave; only over still water (`wave: still`): waves riding on a current need the
     /// Doppler-shifted dispersion, which the wave models do not have. The outlet must let it
-    /// leave (`velocity: zero_gradient`).
+    /// leave (`velocity: radiating` or `zero_gradient`).
     #[serde(default, skip_serializing_if = "is_zero")]
     pub current: f64,
     /// Regular waves: cancel the mean mass flux of the wave (its Stokes drift through the
@@ -158,9 +158,10 @@ pub enum OutletVelocity {
     /// crests spilling over a still-level buffer), so it is not the default.
     ZeroGradient,
     /// u = U + √(g/d) (η − still_water_level), uniform over the depth, with η the fluid's
-    /// surface next to the plane (needs `level: free`) and U the inlet's current carried to
-    /// this depth and ramped with it: the linear long-wave radiation condition, which passes a long wave out
-    /// (a surge, a current's start-up) instead of reflecting it back up the flume.
+    /// mean surface next to the plane (needs `level: free`) and U the inlet's current carried
+    /// to this depth and ramped with it: the linear long-wave radiation condition, which
+    /// passes a long wave out (a surge, a current's start-up) instead of reflecting it back
+    /// up the flume.
     Radiating,
     /// Zero: behind a damping zone the outlet only trims the level to the still-water level.
     #[default]

@@ -13,8 +13,8 @@ pub enum VelocityRule {
     /// leave as it comes).
     ZeroGradient,
     /// A uniform outward velocity `mean + gain (η − level)`, with η the fluid's mean surface
-    /// just inside the plane (from its mass, `radiating::surface`): the linear long-wave radiation
-    /// condition, for which a wave leaving the plane carries u' = √(g/d) η' (gain = √(g/d)),
+    /// just inside the plane (from its mass, `radiating::surface`): the linear long-wave
+    /// radiation condition, for which a wave leaving the plane carries u' = √(g/d) η' (gain = √(g/d)),
     /// so the plane passes it out instead of reflecting it as a fixed velocity or a fixed
     /// level would. `mean` is the steady outflow (a current's speed), grown over `ramp`
     /// seconds as the inflow that feeds it is.
