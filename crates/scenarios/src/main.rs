@@ -106,10 +106,10 @@ enum StudyCmd {
         /// Simulated time after the focus (s).
         #[arg(long, default_value_t = 1.5)]
         after: f64,
-        /// Speed of sound as a multiple of sqrt(g h) (the scenes: 20).
+        /// Speed of sound as a multiple of sqrt(g h) (the paper scenes: 20; the quick one: 10).
         #[arg(long)]
         coefsound: Option<f64>,
-        /// Artificial-viscosity coefficient alpha (the scenes: 0.01; the paper: 0.001).
+        /// Artificial-viscosity coefficient alpha (the scenes and the paper: 0.001).
         #[arg(long)]
         alpha: Option<f64>,
         /// Drive the inlet from this time-series CSV (times in scene time) instead of the

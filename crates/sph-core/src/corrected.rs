@@ -35,15 +35,33 @@ impl DensityMoments {
     /// kernel's W and F (∇W = F r) there.
     #[inline]
     fn add(&mut self, vol: f64, rho: f64, w: f64, f: f64, r: [f64; 3]) {
+        // A fixed-length component list lets the compiler unroll the moment loops, which
+        // run for every wall ghost and buffer particle's neighbour.
+        match self.comps.len() {
+            3 => self.add_in([0, 1, 2], vol, rho, w, f, r),
+            _ => self.add_in([0, 2], vol, rho, w, f, r),
+        }
+    }
+
+    #[inline(always)]
+    fn add_in<const D: usize>(
+        &mut self,
+        comps: [usize; D],
+        vol: f64,
+        rho: f64,
+        w: f64,
+        f: f64,
+        r: [f64; 3],
+    ) {
         let (a, b) = (&mut self.a, &mut self.b);
         a[0][0] += vol * w;
         b[0] += vol * rho * w;
-        for (ci, &c) in self.comps.iter().enumerate() {
+        for (ci, &c) in comps.iter().enumerate() {
             let grad = f * r[c];
             a[0][ci + 1] += vol * r[c] * w;
             a[ci + 1][0] += vol * grad;
             b[ci + 1] += vol * rho * grad;
-            for (ck, &cc) in self.comps.iter().enumerate() {
+            for (ck, &cc) in comps.iter().enumerate() {
                 a[ci + 1][ck + 1] += vol * grad * r[cc];
             }
         }
@@ -130,6 +148,10 @@ fn for_fluid_near(
     mut each: impl FnMut(usize, f64, f64, f64, [f64; 3]),
 ) {
     grid.for_each_range(grid.cell_of_point(xg), |range, s| {
+        // Rows of wall or buffer particles only (a bed, a body's interior) hold no neighbour.
+        if !grid.has_fluid(range.start, range.end) {
+            return;
+        }
         for j in range {
             if p.kind[j] != Kind::Fluid {
                 continue;
