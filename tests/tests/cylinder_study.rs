@@ -27,7 +27,7 @@
 //!   one whose group excites the hinge (docs/cylinder-study.md); T14BR2, the CI case before,
 //!   left only noise in the band.
 
-use scenarios::study::cylinder::{run_case, smooth, CaseResult};
+use scenarios::study::cylinder::{run_case, smooth, CaseResult, WAVE_BAND};
 use scenarios::study::flume::{CylinderModel, Flume};
 use spindrift_tests::bodies::{period, records, up_crossings};
 use spindrift_tests::*;
@@ -176,7 +176,7 @@ fn breaking_and_non_breaking_loads_and_the_hinge_response() {
     // dp swings at 7.72 Hz (printed), 9% above the in-flume ringing: at 3 particles per
     // diameter the in-water frequency itself is resolved only to about that.
     let sp = br.spectrum.as_ref().expect("a spectrum");
-    let wave_peak = sp.peak(0.2, 2.0).expect("the wave band").1;
+    let wave_peak = sp.peak(WAVE_BAND.0, WAVE_BAND.1).expect("the wave band").1;
     let (f_resp, amp) = br.response_peak.expect("a response band");
     let f_still = still_water_frequency();
     println!(

@@ -23,6 +23,10 @@ use waves::PaperCase;
 /// coefsound 7, 10 and 20, measured), so coefsound ≥ 14.
 pub const RESPONSE_BAND: (f64, f64) = (3.0, 12.0);
 
+/// The band of the focused groups' own load (their spectra peak at 0.7–0.8 Hz): the scale a
+/// hinge-band line is read against.
+pub const WAVE_BAND: (f64, f64) = (0.2, 2.0);
+
 /// Taper (s) at each end of the focal gauge's record before it drives MacCamy–Fuchs: a fifth
 /// of the peak period, so the crest, half a second or more from either end, is untouched.
 const ETA_TAPER: f64 = 0.25;

@@ -41,6 +41,15 @@ const fn col(
     }
 }
 
+/// The 3–12 Hz band's highest line other than its peak: how far the peak stands above the
+/// band's noise.
+fn next_line(r: &CaseResult) -> Option<(f64, f64)> {
+    let (lo, hi) = super::cylinder::RESPONSE_BAND;
+    r.spectrum
+        .as_ref()
+        .and_then(|s| s.next_peak(lo, hi, r.response_peak?.0))
+}
+
 fn num(v: f64) -> Cell {
     Cell::Num(Some(v))
 }
@@ -156,6 +165,24 @@ const COLUMNS: &[Column] = &[
         2,
         |r| Cell::Num(r.response_peak.map(|p| p.0)),
     ),
+    col("response_peak_n", "its amplitude (N)", Some(3), 2, |r| {
+        Cell::Num(r.response_peak.map(|p| p.1))
+    }),
+    col("response_next_hz", "", Some(3), 0, |r| {
+        Cell::Num(next_line(r).map(|p| p.0))
+    }),
+    col("response_next_n", "band's next line (N)", Some(3), 2, |r| {
+        Cell::Num(next_line(r).map(|p| p.1))
+    }),
+    col("wave_peak_n", "", Some(3), 0, |r| {
+        let (lo, hi) = super::cylinder::WAVE_BAND;
+        Cell::Num(
+            r.spectrum
+                .as_ref()
+                .and_then(|s| s.peak(lo, hi))
+                .map(|p| p.1),
+        )
+    }),
     col("error", "", None, 0, |r| {
         Cell::Text(r.summary.error.clone().unwrap_or_default())
     }),

@@ -79,10 +79,27 @@ impl Spectrum {
         let k = (1..self.amp.len() - 1)
             .filter(|&k| self.freq[k] >= f_lo && self.freq[k] <= f_hi)
             .max_by(|&a, &b| self.amp[a].total_cmp(&self.amp[b]))?;
+        Some(self.refined(k))
+    }
+
+    /// The highest local maximum with f_lo ≤ f ≤ f_hi at least one record resolution from
+    /// `away` (another line's frequency): the line a weak peak has to stand above to be told
+    /// from the band's noise. None when the band holds no other local maximum.
+    pub fn next_peak(&self, f_lo: f64, f_hi: f64, away: f64) -> Option<(f64, f64)> {
+        let a = &self.amp;
+        let k = (1..a.len() - 1)
+            .filter(|&k| self.freq[k] >= f_lo && self.freq[k] <= f_hi)
+            .filter(|&k| a[k] >= a[k - 1] && a[k] > a[k + 1])
+            .filter(|&k| (self.freq[k] - away).abs() >= self.resolution)
+            .max_by(|&x, &y| a[x].total_cmp(&a[y]))?;
+        Some(self.refined(k))
+    }
+
+    fn refined(&self, k: usize) -> (f64, f64) {
         let (a, b, c) = (self.amp[k - 1], self.amp[k], self.amp[k + 1]);
         let den = a - 2.0 * b + c;
         let shift = if den != 0.0 { 0.5 * (a - c) / den } else { 0.0 };
-        Some((self.freq[k] + shift * self.df, b))
+        (self.freq[k] + shift * self.df, b)
     }
 }
 
@@ -107,10 +124,35 @@ mod tests {
         let (f, a) = sp.peak(3.0, 20.0).unwrap();
         assert!((f - 6.466).abs() < 0.1 * sp.resolution, "{f}");
         assert!((a - 2.0).abs() < 0.03 * 2.0, "{a}");
+        // The band's next line is the tone's Hann sidelobe, three orders below it.
+        let (_, next) = sp.next_peak(3.0, 20.0, f).unwrap();
+        assert!(next < 0.03 * a, "{next}");
         let (f, a) = sp.peak(0.3, 2.0).unwrap();
         assert!(
             (f - 0.7).abs() < 0.2 * sp.resolution && (a - 10.0).abs() < 0.5,
             "{f} {a}"
+        );
+    }
+
+    #[test]
+    fn next_peak_finds_a_weaker_line_in_the_band() {
+        let w = 2.0 * std::f64::consts::PI;
+        let s: Vec<(f64, f64)> = (0..4000)
+            .map(|i| {
+                let t = i as f64 * 1e-3;
+                let tones = 2.0 * (w * 6.5 * t).sin() + 0.7 * (w * 9.0 * t).sin();
+                (t, tones + 10.0 * (w * 0.7 * t).sin())
+            })
+            .collect();
+        let sp = amplitude_spectrum(&s, 2e-3).unwrap();
+        let (f1, _) = sp.peak(3.0, 12.0).unwrap();
+        let (f2, a2) = sp.next_peak(3.0, 12.0, f1).unwrap();
+        assert!((f2 - 9.0).abs() < 0.1 * sp.resolution, "{f2}");
+        assert!((a2 - 0.7).abs() < 0.05 * 0.7, "{a2}");
+        // Nothing else stands in a band that holds only the weaker line's flank.
+        assert!(
+            sp.next_peak(8.5, 9.5, f2).map_or(true, |p| p.1 < 0.05),
+            "{sp:?}"
         );
     }
 }
