@@ -151,7 +151,7 @@ mod tests {
         assert!((a2 - 0.7).abs() < 0.05 * 0.7, "{a2}");
         // Nothing else stands in a band that holds only the weaker line's flank.
         assert!(
-            sp.next_peak(8.5, 9.5, f2).map_or(true, |p| p.1 < 0.05),
+            sp.next_peak(8.5, 9.5, f2).is_none_or(|p| p.1 < 0.05),
             "{sp:?}"
         );
     }
