@@ -124,7 +124,7 @@ mod tests {
         let (f, a) = sp.peak(3.0, 20.0).unwrap();
         assert!((f - 6.466).abs() < 0.1 * sp.resolution, "{f}");
         assert!((a - 2.0).abs() < 0.03 * 2.0, "{a}");
-        // The band's next line is the tone's Hann sidelobe, three orders below it.
+        // The band's next line is the tone's first Hann sidelobe (−31 dB, 2.7% of it).
         let (_, next) = sp.next_peak(3.0, 20.0, f).unwrap();
         assert!(next < 0.03 * a, "{next}");
         let (f, a) = sp.peak(0.3, 2.0).unwrap();
