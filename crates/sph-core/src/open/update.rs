@@ -77,10 +77,19 @@ pub(super) fn regenerate(
             zone.sign * c.current(*d, model.dp.powi(model.dim.n() as i32))
         });
         let levels = column_levels(zone, model, grid, p, rows, t);
-        let radiated = match zone.velocity {
-            VelocityRule::Radiating { level, .. } => grid
-                .and_then(|_| super::radiating::surface(zone, model, p))
-                .unwrap_or(level),
+        // The radiating outflow is one speed for the whole plane: read once per zone.
+        let outflow = match zone.velocity {
+            VelocityRule::Radiating {
+                mean,
+                ramp,
+                gain,
+                level,
+            } => {
+                let eta = grid
+                    .and_then(|_| super::radiating::surface(zone, model, p))
+                    .unwrap_or(level);
+                mean * super::ramp_factor(ramp, t) + gain * (eta - level)
+            }
             _ => f64::NAN,
         };
         let base = open.buffer_base + ob.id_offset[zi];
@@ -93,18 +102,9 @@ pub(super) fn regenerate(
                     Some(sample_point(model, g, p, inside).velocity)
                 }
                 (VelocityRule::ZeroGradient, None) => Some([0.0; 3]),
-                (
-                    VelocityRule::Radiating {
-                        mean,
-                        ramp,
-                        gain,
-                        level,
-                    },
-                    _,
-                ) => {
+                (VelocityRule::Radiating { .. }, _) => {
                     let mut v = [0.0; 3];
-                    let steady = mean * super::ramp_factor(ramp, t);
-                    v[zone.axis] = -zone.sign * (steady + gain * (radiated - level));
+                    v[zone.axis] = -zone.sign * outflow;
                     Some(v)
                 }
                 (VelocityRule::Imposed, _) => None,
