@@ -21,6 +21,9 @@ use scenarios::compare_waves::analyse;
 use scenarios::scene::{Domain, FluidBlock, Wall};
 use spindrift_tests::*;
 
+/// Elevation gauges between the inlet and L (m); L itself is the scene's `eta_1L`.
+const NEAR_GAUGES: [f64; 3] = [0.25, 0.5, 1.0];
+
 fn flume(dim: u32, height: f64, dp: f64) -> scenarios::scene::Scene {
     let mut s = builtin("waves-regular-2d");
     let width = 0.5;
@@ -54,7 +57,18 @@ fn flume(dim: u32, height: f64, dp: f64) -> scenarios::scene::Scene {
     }
     s.damping[0].x0 = 2.8;
     s.damping[0].x1 = end;
+    // Gauges before L show where along the way 2-D and 3-D part: a gap that is there at
+    // 0.25 m was made by the inlet, one that grows with x is lost in propagation.
     s.gauges.retain(|g| g.name() == "eta_1L");
+    for x in NEAR_GAUGES {
+        s.gauges.push(scenarios::scene::Gauge::Elevation {
+            name: format!("eta_{:03.0}", 100.0 * x),
+            x,
+            y: 0.0,
+            z_min: 0.6,
+            z_max: 1.4,
+        });
+    }
     if dim == 3 {
         let d = s.domain.get_or_insert(Domain {
             min: [0.0; 3],
@@ -108,21 +122,40 @@ fn main() {
         let (r, dir) = run_scene_dir(&scene, Some(dp), None, &tag);
         assert!(r.instability.is_none(), "{:?}", r.instability);
         let rep = analyse(&dir).expect("analysis");
-        let g = &rep.regular[0];
-        println!(
-            "{tag}: H = {:.4} m over {} waves, T = {:.4} s, {:.0} s wall",
-            g.height,
-            g.waves,
-            g.period,
-            t.elapsed().as_secs_f64()
+        println!("{tag}: {:.0} s wall", t.elapsed().as_secs_f64());
+        for g in &rep.regular {
+            println!(
+                "  {} (x = {:.2} m): H = {:.4} m (first harmonic {:.4}) over {} waves, T = {:.4} s",
+                g.gauge, g.x, g.height, g.height_harmonic, g.waves, g.period
+            );
+        }
+        heights.push(
+            rep.regular
+                .iter()
+                .map(|g| (g.gauge.clone(), g.height, g.height_harmonic))
+                .collect::<Vec<_>>(),
         );
-        heights.push(g.height);
     }
     if write_to.is_some() {
         return;
     }
-    let plain = heights[2] / heights[0] - 1.0;
-    let diff = heights[2] / heights[1] - 1.0;
+    println!("3-D against 2-D at the same h, gauge by gauge (zero-crossing, first harmonic):");
+    for (g3, g2) in heights[2].iter().zip(&heights[1]) {
+        println!(
+            "  {}: {:+.2}%, {:+.2}%",
+            g3.0,
+            100.0 * (g3.1 / g2.1 - 1.0),
+            100.0 * (g3.2 / g2.2 - 1.0)
+        );
+    }
+    let at_l = |run: &[(String, f64, f64)]| {
+        run.iter()
+            .find(|g| g.0 == "eta_1L")
+            .expect("the gauge at L")
+            .1
+    };
+    let plain = at_l(&heights[2]) / at_l(&heights[0]) - 1.0;
+    let diff = at_l(&heights[2]) / at_l(&heights[1]) - 1.0;
     println!("3-D against 2-D at the same coefh: {:+.2}%", 100.0 * plain);
     println!(
         "3-D against 2-D at the same h: {:+.2}% (tolerance 3%)",

@@ -73,6 +73,7 @@ pub fn build(scene: &Scene, dp: Option<f64>) -> Result<Built, crate::validate::S
         WallKind::Dbc => WallTreatment::Dbc,
         WallKind::Mdbc => WallTreatment::Mdbc {
             no_slip: ph.mdbc_slip == Slip::NoSlip,
+            corrector: ph.mdbc_corrector,
         },
     };
     let domain = match &scene.domain {
@@ -249,4 +250,52 @@ fn default_domain(g: &Generated, h: f64, dim: Dim) -> Aabb {
         max[1] = 0.0;
     }
     Aabb { min, max }
+}
+
+#[cfg(test)]
+mod tests {
+    use sph_core::step::{step, Scratch};
+
+    /// With `mdbc_corrector` off the corrector reuses the predictor's wall values, so one step
+    /// leaves the walls exactly as a refresh of the state at its start sets them; with it on
+    /// they hold the half step's values, which differ once the water moves.
+    #[test]
+    fn mdbc_corrector_decides_which_wall_values_a_step_leaves() {
+        let mut scene = crate::builtin::resolve("dambreak-2d").unwrap();
+        for corrector in [false, true] {
+            scene.physics.mdbc_corrector = corrector;
+            let b = super::build(&scene, Some(0.04)).unwrap();
+            let (model, mut state) = (b.model, b.state);
+            let mut s = Scratch::new(&model);
+            // Ten steps first, so the column is falling and the walls feel it.
+            for _ in 0..10 {
+                step(&model, &mut state, &mut s).unwrap();
+            }
+            s.ensure_sorted(&mut state);
+            let walls: Vec<u32> = (0..state.particles.len() as u32)
+                .filter(|&i| state.particles.kind[i as usize].is_boundary())
+                .collect();
+            let mut at_start = state.particles.clone();
+            sph_core::mdbc::refresh_walls(
+                &model,
+                &model.ghost,
+                &s.grid,
+                &mut at_start,
+                &walls,
+                &mut vec![],
+                &mut vec![],
+                true,
+            );
+            step(&model, &mut state, &mut s).unwrap();
+            let changed = walls
+                .iter()
+                .filter(|&&w| state.particles.rho[w as usize] != at_start.rho[w as usize])
+                .count();
+            if corrector {
+                assert!(changed >= 10, "{changed} of {}", walls.len());
+            } else {
+                assert_eq!(changed, 0, "of {} walls", walls.len());
+            }
+        }
+    }
 }

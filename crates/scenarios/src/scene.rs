@@ -109,6 +109,8 @@ pub struct Physics {
     pub delta: f64,
     pub walls: WallKind,
     pub mdbc_slip: Slip,
+    /// Refresh mDBC walls before the corrector too (else it reuses the predictor's).
+    pub mdbc_corrector: bool,
     /// Initial fluid density from hydrostatics (surface at each block's top).
     pub hydrostatic_init: bool,
     /// The density band of the instability guard, as fractions of ρ0.
@@ -152,6 +154,7 @@ impl Default for Physics {
             delta: 0.1,
             walls: WallKind::Mdbc,
             mdbc_slip: Slip::NoSlip,
+            mdbc_corrector: true,
             hydrostatic_init: true,
             rho_min_ratio: 0.7,
             rho_max_ratio: 1.3,

@@ -55,7 +55,10 @@ pub enum WallTreatment {
     Dbc,
     /// Modified DBC (English et al. 2022): density extrapolated from a ghost node mirrored
     /// across the wall; `no_slip` sets the wall velocity seen by the fluid to 2 v_wall − v_ghost.
-    Mdbc { no_slip: bool },
+    /// `corrector` refreshes the walls again before the symplectic corrector; without it the
+    /// corrector uses the predictor's wall values, as DualSPHysics does by default
+    /// (`MdbcCorrector` off), which saves one of the step's two ghost interpolations.
+    Mdbc { no_slip: bool, corrector: bool },
 }
 
 /// Limits of the instability guard.

@@ -89,8 +89,17 @@ impl Scratch {
     }
 }
 
-fn refresh_boundary(model: &Model, ghost: &[[f32; 3]], s: &mut Scratch, p: &mut Particles) {
-    if let WallTreatment::Mdbc { no_slip } = model.walls {
+fn refresh_boundary(
+    model: &Model,
+    stage: Stage,
+    ghost: &[[f32; 3]],
+    s: &mut Scratch,
+    p: &mut Particles,
+) {
+    if let WallTreatment::Mdbc { no_slip, corrector } = model.walls {
+        if stage == Stage::Corrector && !corrector {
+            return;
+        }
         mdbc::refresh_walls(
             model,
             ghost,
@@ -174,7 +183,7 @@ pub fn step_with(
     let dbc = model.walls == WallTreatment::Dbc;
 
     // Predictor.
-    refresh_boundary(model, ghosts(model, &bodies), s, p);
+    refresh_boundary(model, Stage::Predictor, ghosts(model, &bodies), s, p);
     equation_of_state(model, p, &mut s.press);
     pack(model, p, &s.press, &mut s.packed);
     interact(model, &s.grid, &s.packed, &s.visc_vel, &mut s.deriv);
@@ -208,7 +217,7 @@ pub fn step_with(
     }
 
     // Corrector, from the state at n with the derivatives at n + 1/2.
-    refresh_boundary(model, ghosts(model, &bodies), s, p);
+    refresh_boundary(model, Stage::Corrector, ghosts(model, &bodies), s, p);
     equation_of_state(model, p, &mut s.press);
     pack(model, p, &s.press, &mut s.packed);
     interact(model, &s.grid, &s.packed, &s.visc_vel, &mut s.deriv);
