@@ -122,6 +122,11 @@ impl Writer {
                         vtk::write_pvd(&pvd, &frames)?;
                     }
                     Msg::Checkpoint { index, bytes } => {
+                        // The rows sent before this checkpoint go to disk before it exists:
+                        // a run killed later resumes from it with its records whole.
+                        for f in files.iter_mut().chain(body_files.iter_mut()) {
+                            f.flush()?;
+                        }
                         // Write then rename, so a crash never leaves a half checkpoint.
                         let cdir = dir.join("checkpoints");
                         let tmp = cdir.join("partial.tmp");
@@ -159,5 +164,47 @@ impl Writer {
             Some(Err(_)) => Err(std::io::Error::other("output writer thread panicked")),
             None => Ok(()),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Once a checkpoint is on disk, so is every gauge and body row sent before it, although
+    /// the writer is still open (a run killed then would otherwise resume with a gap).
+    #[test]
+    fn rows_before_a_checkpoint_are_on_disk_when_it_appears() {
+        let dir = std::env::temp_dir().join(format!("spindrift-writer-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        let bodies = [("box".to_string(), "time_s,fx_n".to_string())];
+        let w = Writer::start(&dir, &[("g".to_string(), "time_s,v")], &bodies, None).unwrap();
+        for i in 0..5 {
+            let t = 0.1 * i as f64;
+            w.send(Msg::Gauges {
+                time: t,
+                rows: vec![vec![t]],
+            });
+            w.send(Msg::Bodies {
+                rows: vec![format!("{t},1")],
+            });
+        }
+        w.send(Msg::Checkpoint {
+            index: 0,
+            bytes: vec![1, 2, 3],
+        });
+        let ckpt = dir
+            .join("checkpoints")
+            .join(crate::checkpoint::file_name(0));
+        let start = std::time::Instant::now();
+        while !ckpt.is_file() {
+            assert!(start.elapsed().as_secs() < 20, "no checkpoint written");
+            std::thread::sleep(std::time::Duration::from_millis(5));
+        }
+        let lines = |p: PathBuf| std::fs::read_to_string(p).unwrap().lines().count();
+        assert_eq!(lines(dir.join("gauges").join("g.csv")), 6);
+        assert_eq!(lines(dir.join("bodies").join("box.csv")), 6);
+        w.finish().unwrap();
+        std::fs::remove_dir_all(&dir).unwrap();
     }
 }
