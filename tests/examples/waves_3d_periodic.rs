@@ -4,7 +4,7 @@
 //! two-dimensional, so any difference is the 3-D implementation's: periodic neighbours, the
 //! buffer lattice across the width, mDBC in 3-D). Tolerance: wave height at x = L within 3% of
 //! the 2-D height. dp = 0.05 m: 10 layers across the 0.5 m period (a spacing must divide the period, and
-//! 4h ≤ 0.5 m allows up to 0.0556 m); the 3-D run holds about 30,000 particles for 9 s of
+//! 4h ≤ 0.5 m allows up to 0.0556 m); the 3-D run holds about 30,000 particles for 12 s of
 //! simulated time (hours on two cores).
 //!
 //! The scenes' h = coefh √d dp is 1.70 dp in 2-D and 2.08 dp in 3-D at the same coefh, and the
@@ -15,8 +15,10 @@
 //! (`2d`: the two 2-D runs only, a minute. `write DIR`: write the three scenes at DP to DIR,
 //! with checkpoints every 0.5 s, and run nothing, so that a long 3-D run can go through
 //! `spindrift run DIR/waves-3d.json --out RUN` and continue with `spindrift run --resume RUN`;
-//! `spindrift compare waves RUN` then gives each H at L.)
+//! `spindrift compare waves RUN3D --against RUN2D` then compares them gauge by gauge over the
+//! same window.)
 
+use scenarios::compare_pair::{against, markdown};
 use scenarios::compare_waves::analyse;
 use scenarios::scene::{Domain, FluidBlock, Wall};
 use spindrift_tests::*;
@@ -30,7 +32,9 @@ fn flume(dim: u32, height: f64, dp: f64) -> scenarios::scene::Scene {
     // On the dp lattice: the fluid must reach the outlet plane exactly.
     let end = (5.05 / dp).round() * dp;
     s.dim = dim;
-    s.end_time = 9.0;
+    // 12 s leaves 5 whole waves at L after the front; at 9 s there were 2, and the first of
+    // them, the front's tail, is where 3-D and 2-D differ most (docs/waves.md, d).
+    s.end_time = 12.0;
     let inlet = s.inlet.as_mut().unwrap();
     inlet.ramp = 1.2;
     if let scenarios::scene_open::WaveSpec::Regular { height: h, .. } = &mut inlet.wave {
@@ -97,7 +101,7 @@ fn main() {
     let only_2d = std::env::args().nth(2).as_deref() == Some("2d");
     let write_to = (std::env::args().nth(2).as_deref() == Some("write"))
         .then(|| std::path::PathBuf::from(std::env::args().nth(3).expect("write DIR")));
-    let mut heights = vec![];
+    let mut dirs = vec![];
     for (dim, same_h) in [(2, false), (2, true), (3, false)] {
         if dim == 3 && only_2d {
             return;
@@ -129,33 +133,25 @@ fn main() {
                 g.gauge, g.x, g.height, g.height_harmonic, g.waves, g.period
             );
         }
-        heights.push(
-            rep.regular
-                .iter()
-                .map(|g| (g.gauge.clone(), g.height, g.height_harmonic))
-                .collect::<Vec<_>>(),
-        );
+        dirs.push((tag, dir));
     }
     if write_to.is_some() {
         return;
     }
-    println!("3-D against 2-D at the same h, gauge by gauge (zero-crossing, first harmonic):");
-    for (g3, g2) in heights[2].iter().zip(&heights[1]) {
-        println!(
-            "  {}: {:+.2}%, {:+.2}%",
-            g3.0,
-            100.0 * (g3.1 / g2.1 - 1.0),
-            100.0 * (g3.2 / g2.2 - 1.0)
+    // Over the same window in both runs: heights over different windows would differ by the
+    // waves one has and the other lacks.
+    let mut at_l = vec![];
+    for reference in [&dirs[0], &dirs[1]] {
+        let rs = against(&dirs[2].1, &reference.1).expect("pair analysis");
+        print!("{}", markdown(&dirs[2].0, &reference.0, &rs));
+        at_l.push(
+            rs.iter()
+                .find(|r| r.gauge == "eta_1L")
+                .expect("the gauge at L")
+                .height_difference,
         );
     }
-    let at_l = |run: &[(String, f64, f64)]| {
-        run.iter()
-            .find(|g| g.0 == "eta_1L")
-            .expect("the gauge at L")
-            .1
-    };
-    let plain = at_l(&heights[2]) / at_l(&heights[0]) - 1.0;
-    let diff = at_l(&heights[2]) / at_l(&heights[1]) - 1.0;
+    let (plain, diff) = (at_l[0], at_l[1]);
     println!("3-D against 2-D at the same coefh: {:+.2}%", 100.0 * plain);
     println!(
         "3-D against 2-D at the same h: {:+.2}% (tolerance 3%)",

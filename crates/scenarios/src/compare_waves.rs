@@ -104,7 +104,7 @@ pub struct WaveReport {
     pub profiles: Vec<ProfileResult>,
 }
 
-fn elevation_gauges(s: &Scene) -> Vec<(String, f64)> {
+pub(crate) fn elevation_gauges(s: &Scene) -> Vec<(String, f64)> {
     s.gauges
         .iter()
         .filter_map(|g| match g {
@@ -116,7 +116,7 @@ fn elevation_gauges(s: &Scene) -> Vec<(String, f64)> {
 
 /// Zeroes a gauge on its still-water reading: the gauge's threshold puts a resting surface
 /// a fraction of dp off the lattice top, the same at every time.
-fn zeroed(sim: Vec<(f64, f64)>) -> (Vec<(f64, f64)>, f64) {
+pub(crate) fn zeroed(sim: Vec<(f64, f64)>) -> (Vec<(f64, f64)>, f64) {
     let z0 = sim.first().map_or(0.0, |p| p.1);
     (sim.into_iter().map(|p| (p.0, p.1 - z0)).collect(), z0)
 }

@@ -17,6 +17,7 @@ pub mod builtin;
 pub mod check;
 pub mod checkpoint;
 pub mod compare;
+pub mod compare_pair;
 pub mod compare_waves;
 pub mod gauges;
 pub mod geometry;

@@ -70,6 +70,10 @@ enum Cmd {
         /// Folder with the reference tables.
         #[arg(long, default_value = "data/reference")]
         reference: PathBuf,
+        /// waves: also compare the run gauge by gauge with another run of the same wave
+        /// (3-D against 2-D, one dp against another), over the same window.
+        #[arg(long)]
+        against: Option<PathBuf>,
     },
     /// Several runs of a scene and what they say together.
     Study {
@@ -258,13 +262,34 @@ fn main() -> ExitCode {
             case,
             run_dir,
             reference,
+            against,
         } => {
             if case == "waves" {
-                return finish(
+                let code = finish(
                     scenarios::compare_waves::analyse(&run_dir),
                     |r| print!("{}", scenarios::compare_waves::markdown(&r)),
                     &run_dir.join("compare"),
                 );
+                let Some(other) = against else {
+                    return code;
+                };
+                if code != ExitCode::SUCCESS {
+                    return code;
+                }
+                return finish(
+                    scenarios::compare_pair::against(&run_dir, &other),
+                    |rs| {
+                        let name = |d: &PathBuf| d.display().to_string();
+                        print!(
+                            "\n{}",
+                            scenarios::compare_pair::markdown(&name(&run_dir), &name(&other), &rs)
+                        )
+                    },
+                    &run_dir.join("compare"),
+                );
+            }
+            if against.is_some() {
+                return fail(2, "compare: --against is for `compare waves` only");
             }
             if case != "kleefsman" {
                 return fail(
