@@ -127,10 +127,11 @@ pub fn against(run: &Path, reference: &Path) -> Result<Vec<PairResult>, String> 
     let omega = std::f64::consts::TAU / period;
     let out = run.join("compare");
     std::fs::create_dir_all(&out).map_err(|e| e.to_string())?;
+    // Every shared gauge is checked before anything is written: a refusal leaves no plots.
     let ref_gauges = elevation_gauges(&sb);
-    let mut results = vec![];
-    for (name, x) in &elevation_gauges(&sa) {
-        let Some((_, xb)) = ref_gauges.iter().find(|(n, _)| n == name) else {
+    let mut shared = vec![];
+    for (name, x) in elevation_gauges(&sa) {
+        let Some((_, xb)) = ref_gauges.iter().find(|(n, _)| *n == name) else {
             continue;
         };
         if (xb - x).abs() > 1e-9 {
@@ -138,6 +139,10 @@ pub fn against(run: &Path, reference: &Path) -> Result<Vec<PairResult>, String> 
                 "compare waves --against: gauge `{name}` is at x = {x} m in the run and {xb} m in the reference"
             ));
         }
+        shared.push((name, x));
+    }
+    let mut results = vec![];
+    for (name, x) in &shared {
         let series = |dir: &Path| gauge_series(dir, name, 1).map(|s| zeroed(s).0);
         let (a, b) = (series(run)?, series(reference)?);
         let end = |s: &[(f64, f64)]| s.last().map_or(0.0, |p| p.0);
