@@ -119,11 +119,14 @@ fn regular_wave_h012_height_period_and_level() {
 fn level_control_keeps_the_mean_level() {
     let mut scene = reduced(0.12, true);
     scene.end_time = 17.2;
+    scene.gauges.push(scenarios::scene::Gauge::Balance {
+        name: "books".into(),
+    });
     let (r, dir) = run_scene_dir(&scene, Some(0.05), None, "regular-level");
     assert!(r.instability.is_none(), "{:?}", r.instability);
     let rep = analyse(&dir).expect("analysis");
     print!("{}", scenarios::compare_waves::markdown(&rep));
-    let b = r.summary.open_boundaries.expect("balance");
+    let b = r.summary.open_boundaries.as_ref().expect("balance");
     println!("balance {b:?}");
     assert_eq!(b.closure_error, 0.0, "{b:?}");
     assert!(b.net_change.abs() < 0.005, "{b:?}");
@@ -131,4 +134,34 @@ fn level_control_keeps_the_mean_level() {
     assert_eq!(l.period_means.len(), 10, "{l:?}");
     assert!(l.drift.abs() < 1e-3, "{l:?}");
     assert!(l.half_change().abs() < 1e-3, "{l:?}");
+    books_close_and_the_control_reads_them(series(&r, "books"), 1.2);
+}
+
+/// The balance gauge over the run: at every sample the fluid present is the fluid at the
+/// start plus what the planes created, less what they removed and what left the domain
+/// (exact: whole particles). The control's deficit is the low-pass (time constant `filter`)
+/// of the water missing, which this replays from the gauge's own samples; the replay steps
+/// 0.02 s where the control steps dt, so the two agree to a fraction of the deficit's
+/// swing, not exactly (bound: 10% of its range; measured 0.13 of −0.6..5.7 particles, 2%;
+/// a gauge reading another zone's or a stale deficit would miss by its whole swing). The current
+/// has the deficit's sign: water missing is pushed in.
+fn books_close_and_the_control_reads_them(books: &scenarios::runner::Series, filter: f64) {
+    let fluid0 = books[0].1[0];
+    let (mut replay, mut worst, mut lo, mut hi) = (0.0, 0.0f64, f64::MAX, f64::MIN);
+    for w in books.windows(2) {
+        let (t, row) = (&w[1].0, &w[1].1);
+        let (fluid, created, removed, out) = (row[0], row[1], row[2], row[3]);
+        assert_eq!(fluid, fluid0 + created - removed - out, "t = {t}: {row:?}");
+        let (deficit, current) = (row[4], row[5]);
+        replay += (fluid0 - fluid - replay) * ((t - w[0].0) / filter).min(1.0);
+        worst = worst.max((deficit - replay).abs());
+        (lo, hi) = (lo.min(deficit), hi.max(deficit));
+        assert!(current * deficit >= 0.0, "t = {t}: {row:?}");
+    }
+    println!("balance gauge: deficit {lo:.1}..{hi:.1} particles, replay within {worst:.2}");
+    assert!(hi > lo, "the control's deficit never moved");
+    assert!(
+        worst < 0.15 * (hi - lo),
+        "replay off by {worst} of {lo}..{hi}"
+    );
 }

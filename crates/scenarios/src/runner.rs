@@ -162,7 +162,7 @@ pub fn run(built: Built, resume: Option<Saved>, opts: &RunOptions) -> Result<Run
             let all: Vec<Vec<f64>> = scene
                 .gauges
                 .iter()
-                .map(|g| gauges::sample(g, &model, &scratch.grid, &state.particles))
+                .map(|g| gauges::sample(g, &model, &scratch.grid, state, open.as_ref()))
                 .collect();
             for r in profiles.iter_mut() {
                 r.sample(state.time, &all, &model, &scratch.grid, &state.particles);

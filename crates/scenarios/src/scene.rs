@@ -266,6 +266,12 @@ pub enum Gauge {
     /// The leading edge of the fluid: the largest x of fluid particles below z_max (a surge
     /// front), plus dp/2.
     Front { name: String, z_max: f64 },
+    /// The open boundaries' books over time: the fluid particles present, those created and
+    /// removed through the planes and those that left the domain, all since the start, and
+    /// the inlet's level control: its low-pass-filtered deficit (particles) and the current
+    /// it adds at the plane (m/s, positive into the flume; both 0 without a control). It
+    /// shows when a flume gains or loses its water and what the control does about it.
+    Balance { name: String },
     /// Velocity along the vertical line at (x, y) from z_min to z_max every dz (default dp/2),
     /// at the first sample at or after each of `times` and at the highest sample of the
     /// elevation gauge `at_max_of`; written to gauges/NAME_profile.csv at the end.
@@ -293,6 +299,7 @@ impl Gauge {
             | Gauge::Elevation { name, .. }
             | Gauge::Front { name, .. }
             | Gauge::Volume { name, .. }
+            | Gauge::Balance { name }
             | Gauge::Profile { name, .. } => name,
         }
     }

@@ -198,6 +198,13 @@ pub fn validate(s: &Scene) -> Result<(), SceneError> {
         }
     }
     for (gi, g) in s.gauges.iter().enumerate() {
+        if matches!(g, Gauge::Balance { .. }) && s.inlet.is_none() && s.outlet.is_none() {
+            return Err(SceneError::Range {
+                field: format!("gauges[{gi}].balance"),
+                value: "a scene with no inlet and no outlet".into(),
+                allowed: "only in a scene with an `inlet` or an `outlet`".into(),
+            });
+        }
         if let Gauge::Profile {
             z_min,
             z_max,
@@ -390,5 +397,24 @@ mod tests {
         let s = parse(&scene(focus)).expect("parses; the model check is at build");
         let e = crate::inflow::wave_model(s.inlet.as_ref().unwrap(), 9.81).err();
         assert!(format!("{e:?}").contains("either `case` alone"), "{e:?}");
+    }
+
+    /// A balance gauge has nothing to count without an open boundary, and says so.
+    #[test]
+    fn a_balance_gauge_needs_an_open_boundary() {
+        let closed = r#"{"format": 1, "name": "t", "dim": 2, "dp": 0.05, "end_time": 1,
+               "fluid": [{"box": {"min": [0, 0, 0], "max": [2, 0, 1]}}],
+               "gauges": [{"balance": {"name": "books"}}]}"#;
+        match parse(closed) {
+            Err(SceneError::Range { field, value, .. }) => {
+                assert_eq!(field, "gauges[0].balance");
+                assert!(value.contains("no inlet"), "{value}");
+            }
+            other => panic!("{other:?}"),
+        }
+        let inlet = r#"{"x": 0, "bed": 0, "still_water_level": 1, "z_max": 1.2,
+                     "wave": {"regular": {"height": 0.05, "period": 1.2}}},
+                     "gauges": [{"balance": {"name": "books"}}]"#;
+        parse(&scene(inlet)).expect("a balance gauge beside an inlet");
     }
 }
