@@ -90,6 +90,25 @@ fn flume(dim: u32, height: f64, dp: f64) -> scenarios::scene::Scene {
                 *y = 0.5 * width;
             }
         }
+        // A wave in a periodic flume should be the same across its width; more gauges at L
+        // show how far the particle surface lets one point stand for the width.
+        let at_l = s
+            .gauges
+            .iter()
+            .find_map(|g| match g {
+                scenarios::scene::Gauge::Elevation { name, x, .. } if name == "eta_1L" => Some(*x),
+                _ => None,
+            })
+            .expect("the scene's gauge at L");
+        for f in [0.0, 0.25, 0.75] {
+            s.gauges.push(scenarios::scene::Gauge::Elevation {
+                name: format!("eta_1L_y{:03.0}", 1000.0 * f * width),
+                x: at_l,
+                y: f * width,
+                z_min: 0.6,
+                z_max: 1.4,
+            });
+        }
     }
     s
 }
