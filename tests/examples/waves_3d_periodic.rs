@@ -9,10 +9,15 @@
 //!
 //! The scenes' h = coefh √d dp is 1.70 dp in 2-D and 2.08 dp in 3-D at the same coefh, and the
 //! wave's loss depends on h/dp (docs/waves.md, "The knobs"), so the 2-D flume also runs with
-//! coefh scaled by √(3/2): the same h as the 3-D run, which is the like-for-like reference.
+//! coefh scaled by √(3/2): the same h as the 3-D run. And the same α is not the same
+//! viscosity: in the continuum limit Monaghan's artificial viscosity is a kinematic viscosity
+//! ν = α h c0 / (2(d + 2)) (Monaghan 2005, Rep. Prog. Phys. 68, 1703), α h c0 / 8 in 2-D and
+//! α h c0 / 10 in 3-D, so a 2-D flume with the same h and 4/5 of α has the 3-D run's ν. That
+//! run, the same continuum problem as the 3-D one, is the like-for-like reference and the one
+//! the tolerance is checked against; the other two are reported.
 //!
 //! cargo run --release -p spindrift-tests --example waves_3d_periodic [DP] [2d | write DIR]
-//! (`2d`: the two 2-D runs only, a minute. `write DIR`: write the three scenes at DP to DIR,
+//! (`2d`: the three 2-D runs only, minutes. `write DIR`: write the four scenes at DP to DIR,
 //! with checkpoints every 0.5 s, and run nothing, so that a long 3-D run can go through
 //! `spindrift run DIR/waves-3d.json --out RUN` and continue with `spindrift run --resume RUN`;
 //! `spindrift compare waves RUN3D --against RUN2D` then compares them gauge by gauge over the
@@ -121,15 +126,25 @@ fn main() {
     let write_to = (std::env::args().nth(2).as_deref() == Some("write"))
         .then(|| std::path::PathBuf::from(std::env::args().nth(3).expect("write DIR")));
     let mut dirs = vec![];
-    for (dim, same_h) in [(2, false), (2, true), (3, false)] {
+    // (dimension, tag, the 2-D run's h and ν made the 3-D run's)
+    for (dim, suffix, same_h, same_nu) in [
+        (2, "", false, false),
+        (2, "-same-h", true, false),
+        (2, "-same-h-nu", true, true),
+        (3, "", false, false),
+    ] {
         if dim == 3 && only_2d {
             return;
         }
         let t = std::time::Instant::now();
-        let tag = format!("waves-{dim}d{}", if same_h { "-same-h" } else { "" });
+        let tag = format!("waves-{dim}d{suffix}");
         let mut scene = flume(dim, 0.12, dp);
         if same_h {
             scene.physics.coefh *= 1.5f64.sqrt();
+        }
+        if same_nu {
+            // ν = α h c0 / (2(d + 2)): (2 + 2)/(3 + 2) of α at the same h and c0.
+            scene.physics.alpha *= 4.0 / 5.0;
         }
         if let Some(dir) = &write_to {
             scene.dp = dp;
@@ -159,22 +174,27 @@ fn main() {
     }
     // Over the same window in both runs: heights over different windows would differ by the
     // waves one has and the other lacks.
+    let run = &dirs[3];
     let mut at_l = vec![];
-    for reference in [&dirs[0], &dirs[1]] {
-        let rs = against(&dirs[2].1, &reference.1).expect("pair analysis");
-        print!("{}", markdown(&dirs[2].0, &reference.0, &rs));
-        at_l.push(
-            rs.iter()
-                .find(|r| r.gauge == "eta_1L")
-                .expect("the gauge at L")
-                .height_difference,
+    for reference in &dirs[..3] {
+        let rs = against(&run.1, &reference.1).expect("pair analysis");
+        print!("{}", markdown(&run.0, &reference.0, &rs));
+        let r = rs
+            .iter()
+            .find(|r| r.gauge == "eta_1L")
+            .expect("the gauge at L");
+        println!(
+            "3-D against {} at L: {:+.2}% (first harmonic {:+.2}%)",
+            reference.0,
+            100.0 * r.height_difference,
+            100.0 * r.harmonic_difference
         );
+        at_l.push(r.height_difference);
     }
-    let (plain, diff) = (at_l[0], at_l[1]);
-    println!("3-D against 2-D at the same coefh: {:+.2}%", 100.0 * plain);
+    let like = at_l[2];
     println!(
-        "3-D against 2-D at the same h: {:+.2}% (tolerance 3%)",
-        100.0 * diff
+        "3-D against 2-D at the same h and ν: {:+.2}% (tolerance 3%)",
+        100.0 * like
     );
-    std::process::exit(if diff.abs() <= 0.03 { 0 } else { 1 });
+    std::process::exit(if like.abs() <= 0.03 { 0 } else { 1 });
 }
