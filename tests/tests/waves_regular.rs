@@ -161,7 +161,7 @@ fn books_close_and_the_control_reads_them(books: &scenarios::runner::Series, fil
     println!("balance gauge: deficit {lo:.1}..{hi:.1} particles, replay within {worst:.2}");
     assert!(hi > lo, "the control's deficit never moved");
     assert!(
-        worst < 0.15 * (hi - lo),
+        worst < 0.1 * (hi - lo),
         "replay off by {worst} of {lo}..{hi}"
     );
 }
