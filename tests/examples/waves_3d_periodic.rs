@@ -126,7 +126,7 @@ fn main() {
     let write_to = (std::env::args().nth(2).as_deref() == Some("write"))
         .then(|| std::path::PathBuf::from(std::env::args().nth(3).expect("write DIR")));
     let mut dirs = vec![];
-    // (dimension, tag, the 2-D run's h and ν made the 3-D run's)
+    // (dimension, name suffix, whether the 2-D run takes the 3-D run's h, and its ν)
     for (dim, suffix, same_h, same_nu) in [
         (2, "", false, false),
         (2, "-same-h", true, false),

@@ -125,9 +125,8 @@ pub fn against(run: &Path, reference: &Path) -> Result<Vec<PairResult>, String> 
     let k = dispersion::wavenumber_from_period(period, wave.depth(), g);
     let cg = dispersion::group_speed(k, wave.depth(), g);
     let omega = std::f64::consts::TAU / period;
-    let out = run.join("compare");
-    std::fs::create_dir_all(&out).map_err(|e| e.to_string())?;
-    // Every shared gauge is checked before anything is written: a refusal leaves no plots.
+    // Every shared gauge is checked and read before anything is written: a refusal leaves
+    // no plots and no folder.
     let ref_gauges = elevation_gauges(&sb);
     let mut shared = vec![];
     for (name, x) in elevation_gauges(&sa) {
@@ -139,45 +138,52 @@ pub fn against(run: &Path, reference: &Path) -> Result<Vec<PairResult>, String> 
                 "compare waves --against: gauge `{name}` is at x = {x} m in the run and {xb} m in the reference"
             ));
         }
-        shared.push((name, x));
-    }
-    let mut results = vec![];
-    for (name, x) in &shared {
-        let series = |dir: &Path| gauge_series(dir, name, 1).map(|s| zeroed(s).0);
+        let series = |dir: &Path| gauge_series(dir, &name, 1).map(|s| zeroed(s).0);
         let (a, b) = (series(run)?, series(reference)?);
-        let end = |s: &[(f64, f64)]| s.last().map_or(0.0, |p| p.0);
-        // The same start as `compare waves` (ramp, front at the group speed, one period).
-        let t0 = ia.ramp + (x - ia.x) / cg + period;
-        let t1 = end(&a).min(end(&b));
-        if let Some(r) = pair_stats(name, *x, &a, &b, t0, t1, omega) {
-            let theory: Vec<(f64, f64)> = a
-                .iter()
-                .filter(|p| p.0 >= t0)
-                .map(|p| (p.0, wave.elevation(*x, 0.0, p.0)))
-                .collect();
-            let (la, lb) = (
-                format!("{} (run)", sa.name),
-                format!("{} (reference)", sb.name),
-            );
-            plot::lines(
-                &out.join(format!("{name}_against.png")),
-                &format!("surface elevation at {name}, x = {x} m"),
-                "time (s)",
-                "elevation (m)",
-                &[
-                    Series::line("theory (no ramp)", &theory),
-                    Series::line(&lb, &b),
-                    Series::line(&la, &a),
-                ],
-            )?;
-            results.push(r);
-        }
+        shared.push((name, x, a, b));
     }
-    if results.is_empty() {
+    // The same start as `compare waves` (ramp, front at the group speed, one period).
+    let start = |x: f64| ia.ramp + (x - ia.x) / cg + period;
+    let end = |s: &[(f64, f64)]| s.last().map_or(0.0, |p| p.0);
+    let compared: Vec<_> = shared
+        .iter()
+        .filter_map(|(name, x, a, b)| {
+            let t1 = end(a).min(end(b));
+            pair_stats(name, *x, a, b, start(*x), t1, omega).map(|r| (r, a, b))
+        })
+        .collect();
+    if compared.is_empty() {
         return Err(
             "compare waves --against: no elevation gauge shared by name and x has whole waves in both runs"
                 .into(),
         );
+    }
+    let out = run.join("compare");
+    std::fs::create_dir_all(&out).map_err(|e| e.to_string())?;
+    let (la, lb) = (
+        format!("{} (run)", sa.name),
+        format!("{} (reference)", sb.name),
+    );
+    let mut results = vec![];
+    for (r, a, b) in compared {
+        let (name, x) = (&r.gauge, r.x);
+        let theory: Vec<(f64, f64)> = a
+            .iter()
+            .filter(|p| p.0 >= start(x))
+            .map(|p| (p.0, wave.elevation(x, 0.0, p.0)))
+            .collect();
+        plot::lines(
+            &out.join(format!("{name}_against.png")),
+            &format!("surface elevation at {name}, x = {x} m"),
+            "time (s)",
+            "elevation (m)",
+            &[
+                Series::line("theory (no ramp)", &theory),
+                Series::line(&lb, b),
+                Series::line(&la, a),
+            ],
+        )?;
+        results.push(r);
     }
     let md = markdown(&sa.name, &sb.name, &results);
     std::fs::write(
