@@ -1,13 +1,48 @@
-//! Shared helpers of the cross-crate validation tests (`tests/tests/`) and the heavier
-//! validation examples (`tests/examples/`): running a scene into a scratch directory, and the
-//! dam-break surge-front comparison with the digitised experiments.
+//! The validation cases of Spindrift, each at two resolutions: the fast tier runs them from
+//! `cargo test` (`tests/tests/fast_tier.rs`), the full tier from the `validate` program
+//! (`src/bin/validate.rs`), which writes a report. Also the helpers they share: running a
+//! scene into a scratch directory, and the dam-break surge-front comparison with the digitised
+//! experiments.
 
 pub mod bodies;
+pub mod cases;
+pub mod report;
+pub mod suite;
+
+pub use report::{Bound, CaseReport, Check, Tier};
 
 use scenarios::build::build;
 use scenarios::runner::{run, RunOptions, RunResult, Series};
 use scenarios::scene::Scene;
 use std::path::PathBuf;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::OnceLock;
+
+static PROGRESS: AtomicBool = AtomicBool::new(false);
+static RUN_ROOT: OnceLock<PathBuf> = OnceLock::new();
+
+/// Runs print a progress line (the `validate` suite turns it on; tests keep their logs short).
+pub fn set_progress(on: bool) {
+    PROGRESS.store(on, Ordering::Relaxed);
+}
+
+pub fn progress() -> bool {
+    PROGRESS.load(Ordering::Relaxed)
+}
+
+/// Where runs go: set once by the `validate` suite (its output folder), a temporary folder
+/// per process otherwise.
+pub fn set_run_root(dir: PathBuf) {
+    let _ = RUN_ROOT.set(dir);
+}
+
+fn run_root() -> PathBuf {
+    RUN_ROOT
+        .get_or_init(|| {
+            std::env::temp_dir().join(format!("spindrift-tests-{}", std::process::id()))
+        })
+        .clone()
+}
 
 /// The repository's reference data folder (copies of shared/reference, with their sources).
 pub fn reference_dir() -> PathBuf {
@@ -16,11 +51,19 @@ pub fn reference_dir() -> PathBuf {
 
 /// A fresh scratch directory for one test run.
 pub fn scratch_dir(tag: &str) -> PathBuf {
-    let d = std::env::temp_dir()
-        .join(format!("spindrift-tests-{}", std::process::id()))
-        .join(tag);
+    let d = run_root().join(tag);
     let _ = std::fs::remove_dir_all(&d);
     d
+}
+
+/// Options for a run into a fresh scratch directory, without VTK or progress, to `until`.
+pub fn scratch_options(tag: &str, until: f64) -> RunOptions {
+    RunOptions {
+        out: scratch_dir(tag),
+        until: Some(until),
+        vtk: false,
+        progress: false,
+    }
 }
 
 pub fn builtin(name: &str) -> Scene {
@@ -35,7 +78,7 @@ pub fn run_scene(scene: &Scene, dp: Option<f64>, until: Option<f64>, tag: &str) 
         out: scratch_dir(tag),
         until,
         vtk: false,
-        progress: false,
+        progress: progress(),
     };
     run(b, None, &opts).expect("run completes its I/O")
 }
@@ -48,10 +91,7 @@ pub fn run_scene_dir(
     tag: &str,
 ) -> (RunResult, PathBuf) {
     let r = run_scene(scene, dp, until, tag);
-    let dir = std::env::temp_dir()
-        .join(format!("spindrift-tests-{}", std::process::id()))
-        .join(tag);
-    (r, dir)
+    (r, run_root().join(tag))
 }
 
 pub fn series<'a>(r: &'a RunResult, name: &str) -> &'a Series {

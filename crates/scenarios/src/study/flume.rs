@@ -49,6 +49,8 @@ pub struct Flume {
     pub after: f64,
     /// Speed of sound as a multiple of √(g h) (the templates: 20).
     pub coefsound: Option<f64>,
+    /// The time step's CFL number (the templates: 0.2).
+    pub cfl: Option<f64>,
     /// Monaghan's artificial-viscosity coefficient α (the templates take the paper's 0.001).
     /// It acts on the cylinder too, as a drag-like load (docs/cylinder-study.md).
     pub alpha: Option<f64>,
@@ -73,6 +75,7 @@ impl Flume {
             lead: Self::default_lead(-3.0),
             after: 1.5,
             coefsound: None,
+            cfl: None,
             alpha: None,
             dp: None,
             timeseries: None,
@@ -214,6 +217,9 @@ impl Flume {
         }
         if let Some(a) = self.alpha {
             v["physics"]["alpha"] = Value::from(a);
+        }
+        if let Some(c) = self.cfl {
+            v["physics"]["cfl"] = Value::from(c);
         }
         // Gauges left inside the inlet's buffer would read the imposed wave, not the SPH one.
         let inlet = self.inlet_x;

@@ -20,9 +20,20 @@
 //!   within 2% (measured +0.4%, most of it the surge's passage); the mass balance closes
 //!   exactly.
 //!
-//! Reduced for CI: dp = 0.05 m (the scene's own is 0.025 m), the scene's 10 s.
+//! Fast tier: dp = 0.05 m at CFL 0.4; full tier: the scene's own dp = 0.025 m; both the scene's 10 s.
 
-use spindrift_tests::*;
+use super::{completed, pct, Case};
+use crate::{builtin, run_scene_dir, series, Bound, CaseReport, Check, Tier};
+
+pub const CASE: Case = Case {
+    name: "current",
+    title: "Steady current through the radiating outlet",
+    reference: "continuity (discharge U d); long-wave radiation of the starting surge",
+    page: "waves.md",
+    fast: "dp 0.05 m, CFL 0.4, 10 s; discharge 5%, mean depth 1%, level range < surge/10, water 2%",
+    full: "dp 0.025 m, 10 s; the same bounds",
+    run,
+};
 
 const U: f64 = 0.2;
 const DEPTH: f64 = 0.5;
@@ -39,15 +50,16 @@ fn flux(samples: &[(f64, f64)], eta: f64) -> f64 {
     q + last.1 * (eta - last.0)
 }
 
-#[test]
-fn steady_current_keeps_its_discharge_and_level_and_radiates_its_surge() {
-    let s = builtin("current-2d");
-    let (r, dir) = run_scene_dir(&s, Some(0.05), None, "current");
-    assert!(r.instability.is_none(), "{:?}", r.instability);
-    let b = r.summary.open_boundaries.clone().expect("balance");
-    println!("{b:?}");
-    assert_eq!(b.closure_error, 0.0);
-    assert!(b.net_change.abs() < 0.02, "net change {}", b.net_change);
+fn run(tier: Tier) -> CaseReport {
+    let dp = tier.pick(0.05, 0.025);
+    let mut c = Check::new(CASE.name, tier, format!("current-2d, dp {dp} m, 10 s"));
+    let mut s = builtin("current-2d");
+    super::fast_cfl(tier, &mut s);
+    let (r, dir) = run_scene_dir(&s, Some(dp), None, "current");
+    if !completed(&mut c, &r) {
+        return c.finish();
+    }
+    super::books(&mut c, &r, Some(2.0));
 
     let depth = series(&r, "depth_0_4");
     let d0 = depth[0].1[0];
@@ -73,20 +85,20 @@ fn steady_current_keeps_its_discharge_and_level_and_radiates_its_surge() {
     let range = halves.iter().cloned().fold(f64::MIN, f64::max)
         - halves.iter().cloned().fold(f64::MAX, f64::min);
     let surge = U * DEPTH / (9.81 * DEPTH).sqrt();
-    println!(
-        "mean depth {d0:.4} → {mean:.4} m over 5–10 s ({:+.2}%), range of its 0.5 s means \
-         {:.1} mm, surge {:.1} mm",
-        100.0 * (mean / d0 - 1.0),
-        1e3 * range,
-        1e3 * surge
+    c.figure(
+        "mean depth over 5–10 s against the initial one",
+        pct(mean, d0),
+        "%",
+        Bound::Abs(1.0),
     );
-    assert!(
-        (mean / d0 - 1.0).abs() < 0.01,
-        "mean depth {mean} against {d0}"
-    );
-    assert!(
-        range < 0.1 * surge,
-        "level range {range} m against surge {surge} m"
+    c.figure(
+        format!(
+            "range of the depth's 0.5 s means over 5–10 s, of the surge ({:.1} mm)",
+            1e3 * surge
+        ),
+        range / surge,
+        "",
+        Bound::AtMost(0.1),
     );
 
     let text = std::fs::read_to_string(dir.join("gauges/u_2_profile.csv")).expect("profile");
@@ -101,7 +113,12 @@ fn steady_current_keeps_its_discharge_and_level_and_radiates_its_surge() {
             _ => profiles.push((v[0], vec![(v[1], v[2])])),
         }
     }
-    assert_eq!(profiles.len(), 11, "profiles at t = 5, 5.5, …, 10 s");
+    c.figure(
+        "velocity profiles at t = 5, 5.5, …, 10 s",
+        profiles.len() as f64,
+        "",
+        Bound::Exact(11.0),
+    );
     let eta_at = |t: f64| {
         depth
             .iter()
@@ -111,14 +128,11 @@ fn steady_current_keeps_its_discharge_and_level_and_radiates_its_surge() {
     };
     let q: Vec<f64> = profiles.iter().map(|(t, p)| flux(p, eta_at(*t))).collect();
     let q_mean = q.iter().sum::<f64>() / q.len() as f64;
-    println!(
-        "discharge at x = 2 m: {q_mean:.4} m²/s against U d = {:.4} ({:+.1}%); each: {q:.4?}",
-        U * DEPTH,
-        100.0 * (q_mean / (U * DEPTH) - 1.0)
+    c.figure(
+        "discharge at x = 2 m against U d",
+        pct(q_mean, U * DEPTH),
+        "%",
+        Bound::Abs(5.0),
     );
-    assert!(
-        (q_mean / (U * DEPTH) - 1.0).abs() < 0.05,
-        "discharge {q_mean} against {}",
-        U * DEPTH
-    );
+    c.finish()
 }

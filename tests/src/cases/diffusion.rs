@@ -3,11 +3,22 @@
 //! Laplacian, but where the kernel is truncated (free surface, walls) MC diffuses the
 //! hydrostatic gradient itself, which is why the paper uses Fourtakas (PHYSICS.md).
 //! Reference: the definition of both terms; the fluid is at rest, so the continuity part is
-//! zero and only D_a remains.
+//! zero and only D_a remains. One evaluation of the interactions: the same in both tiers.
 
+use super::Case;
+use crate::{builtin, Bound, CaseReport, Check, Tier};
 use scenarios::build::build;
 use sph_core::{Kind, Scratch};
-use spindrift_tests::*;
+
+pub const CASE: Case = Case {
+    name: "diffusion",
+    title: "Density diffusion on a hydrostatic field",
+    reference: "definition of the Molteni–Colagrossi and Fourtakas terms (PHYSICS.md)",
+    page: "validation.md",
+    fast: "still tank dp 0.02 m, one evaluation; Fourtakas ≤ 1e-3 (linear), 3e-2 (Tait) of MC",
+    full: "the same",
+    run,
+};
 
 fn max_interior_drho(eos: &str, diffusion: &str) -> f64 {
     let mut scene = builtin("still-tank-2d");
@@ -28,24 +39,29 @@ fn max_interior_drho(eos: &str, diffusion: &str) -> f64 {
         .fold(0.0, f64::max)
 }
 
-#[test]
-fn fourtakas_term_vanishes_on_hydrostatic_field() {
+fn run(tier: Tier) -> CaseReport {
+    let mut c = Check::new(CASE.name, tier, "still-tank-2d, dp 0.02 m, fluid at rest");
     for eos in ["linear", "tait"] {
         let mc = max_interior_drho(eos, "molteni");
         let ft = max_interior_drho(eos, "fourtakas");
-        println!("{eos}: max |dρ/dt| over the fluid: Molteni–Colagrossi {mc:.3e}, Fourtakas {ft:.3e} kg/m³/s");
-        assert!(
-            mc > 1.0,
-            "Molteni–Colagrossi should diffuse the hydrostatic gradient ({mc})"
+        // MC must diffuse the hydrostatic gradient where the kernel is truncated.
+        c.figure(
+            format!("{eos}: max |dρ/dt|, Molteni–Colagrossi"),
+            mc,
+            "kg m⁻³ s⁻¹",
+            Bound::AtLeast(1.0),
         );
         // Linear EOS: the hydrostatic difference is exact, what remains is f32 round-off of
         // ρ ≈ 1000 (5e-4 of MC measured). Tait: the term uses ρ0[(1 + ρ0 g Δz/B)^(1/γ) − 1]
         // for a pair, which differs from the exact Tait hydrostatic difference by a relative
         // (1 − 1/γ)·ρ0 g H/B ≈ 1.5% at this depth and c0; the bound allows twice that.
         let bound = if eos == "linear" { 1e-3 } else { 3e-2 };
-        assert!(
-            ft < bound * mc,
-            "{eos}: Fourtakas term {ft} not small against {mc}"
+        c.figure(
+            format!("{eos}: Fourtakas / Molteni–Colagrossi"),
+            ft / mc,
+            "",
+            Bound::AtMost(bound),
         );
     }
+    c.finish()
 }

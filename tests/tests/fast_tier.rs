@@ -1,0 +1,49 @@
+//! The fast tier of the validation suite: every case of `spindrift_tests::cases` at its reduced
+//! resolution, one test each, printing what it measured beside its bound (run with
+//! `-- --show-output`, as `.ci/run` does, to see them for passing tests too). The full tier runs
+//! the same cases at full resolution: `cargo run --release -p spindrift-tests --bin validate`.
+
+use spindrift_tests::cases::run_fast;
+
+macro_rules! fast {
+    ($($test:ident => $case:literal),* $(,)?) => {
+        $(#[test] fn $test() { run_fast($case); })*
+
+        /// Every case of the suite has its test here.
+        #[test]
+        fn every_case_has_a_fast_test() {
+            let tested = [$($case),*];
+            for c in spindrift_tests::cases::all() {
+                assert!(tested.contains(&c.name), "case {} has no fast-tier test", c.name);
+            }
+        }
+    };
+}
+
+fast! {
+    diffusion => "diffusion",
+    still_water => "still-water",
+    dam_break => "dam-break",
+    restart => "restart",
+    stability => "stability",
+    kleefsman => "kleefsman",
+    archimedes_2d => "archimedes-2d",
+    archimedes_3d => "archimedes-3d",
+    plate_bands => "plate-bands",
+    coupled_restart => "coupled-restart",
+    floating_2d => "floating-2d",
+    floating_3d => "floating-3d",
+    // Named to start early: the longest case, it would otherwise run alone at the end.
+    flume_3d_against_2d => "waves-3d-periodic",
+    body_stability => "body-stability",
+    hinged_cylinder_still => "hinged-cylinder-still",
+    piston => "piston",
+    waves_regular_h005 => "waves-regular-h005",
+    waves_regular_h012 => "waves-regular-h012",
+    waves_level_control => "waves-level-control",
+    waves_focused => "waves-focused",
+    open_still => "open-still",
+    open_restart => "open-restart",
+    current => "current",
+    cylinder_study => "cylinder-study",
+}
