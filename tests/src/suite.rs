@@ -7,6 +7,17 @@ use crate::report::{num, CaseReport, Tier};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
+/// The suite's folder when none is given: `runs/validation` at the top of the repository.
+pub fn default_out() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../runs/validation")
+}
+
+/// Keeps a finished case's report where `stored` finds it.
+pub fn store(out: &Path, r: &CaseReport) -> Result<(), String> {
+    let json = serde_json::to_string_pretty(r).map_err(|e| e.to_string())?;
+    write_atomic(&result_path(out, r.tier, &r.case), &json)
+}
+
 /// Where one case's report is kept.
 pub fn result_path(out: &Path, tier: Tier, case: &str) -> PathBuf {
     out.join(tier.name())
@@ -44,7 +55,7 @@ pub fn run_case(case: &Case, tier: Tier) -> CaseReport {
             CaseReport {
                 case: case.name.into(),
                 tier,
-                setting: case.full.into(),
+                setting: tier.pick(case.fast, case.full).into(),
                 figures: vec![],
                 errors: vec![format!("panicked: {msg}")],
                 runtime_s: t.elapsed().as_secs_f64(),
@@ -90,8 +101,7 @@ pub fn run(
         let r = run_case(case, tier);
         print!("{}", r.markdown());
         println!("{head}: {} in {:.0} s", verdict(&r), r.runtime_s);
-        let json = serde_json::to_string_pretty(&r).map_err(|e| e.to_string())?;
-        write_atomic(&result_path(out, tier, case.name), &json)?;
+        store(out, &r)?;
         done.push(r);
     }
     Ok(done)

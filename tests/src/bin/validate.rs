@@ -18,9 +18,10 @@ struct Args {
     /// Run only these cases (comma-separated names from --list).
     #[arg(long, value_delimiter = ',')]
     only: Vec<String>,
-    /// Folder for the runs, the stored case reports and report.md / report.json.
-    #[arg(long, default_value = "runs/validation")]
-    out: PathBuf,
+    /// Folder for the runs, the stored case reports and report.md / report.json (default:
+    /// runs/validation at the top of the repository, where `cargo test` keeps the fast tier's).
+    #[arg(long)]
+    out: Option<PathBuf>,
     /// `full` (where the bounds hold; hours for some cases) or `fast` (what `cargo test` runs).
     #[arg(long, default_value = "full")]
     tier: String,
@@ -37,6 +38,7 @@ struct Args {
 
 fn main() {
     let a = Args::parse();
+    let out = a.out.clone().unwrap_or_else(suite::default_out);
     let all = cases::all();
     if a.list {
         for c in &all {
@@ -61,11 +63,11 @@ fn main() {
         .into_iter()
         .filter(|c| a.only.is_empty() || a.only.iter().any(|n| n == c.name))
         .collect();
-    spindrift_tests::set_run_root(a.out.join(tier.name()).join("runs"));
+    spindrift_tests::set_run_root(out.join(tier.name()).join("runs"));
     spindrift_tests::set_progress(true);
     let mut ok = true;
     if !a.report_only {
-        match suite::run(&a.out, tier, &selected, a.rerun) {
+        match suite::run(&out, tier, &selected, a.rerun) {
             Ok(reports) => {
                 let failed: Vec<&str> = reports
                     .iter()
@@ -88,17 +90,17 @@ fn main() {
             Err(e) => fail(&e),
         }
     }
-    if let Err(e) = suite::write_report(&a.out) {
+    if let Err(e) = suite::write_report(&out) {
         fail(&e);
     }
     println!(
         "report: {}, {}",
-        a.out.join("report.md").display(),
-        a.out.join("report.json").display()
+        out.join("report.md").display(),
+        out.join("report.json").display()
     );
     if a.update_docs {
         let docs = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../docs");
-        match suite::update_docs(&docs, &a.out) {
+        match suite::update_docs(&docs, &out) {
             Ok(changed) => changed
                 .iter()
                 .for_each(|p| println!("updated {}", p.display())),

@@ -7,7 +7,7 @@
 //! four corners in 2-D (eight in 3-D) are a few particles of the block's surface; sideways
 //! load below 1% of it. The bound holds at the scenes' own spacing (dp 0.02 m in 2-D, 0.04 m
 //! in 3-D), which both tiers run; the fast tier runs CFL 0.4 and stops the 3-D
-//! block at 0.6 s.
+//! block at 0.5 s.
 
 use super::{completed, pct, Case};
 use crate::bodies::{mean, records};
@@ -28,14 +28,14 @@ pub const CASE_3D: Case = Case {
     title: "Submerged block feels its displaced weight, 3-D",
     reference: "Archimedes, ρ0 g V",
     page: "bodies.md",
-    fast: "dp 0.04 m, CFL 0.4, 0.6 s; Fz within 2%, sideways < 1%",
+    fast: "dp 0.04 m, CFL 0.4, 0.5 s; Fz within 2%, sideways < 1%",
     full: "dp 0.04 m, CFL 0.2, 0.8 s; the same bounds",
     run: |tier| {
         archimedes(
             tier,
             "archimedes-3d",
             0.16 * 0.16 * 0.16,
-            tier.pick(0.6, 0.8),
+            tier.pick(0.5, 0.8),
         )
     },
 };

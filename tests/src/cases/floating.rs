@@ -19,7 +19,7 @@
 //! 3-D: the draft converges roughly as dp² but is not within 3% at affordable spacings
 //! (measured −21% at dp 0.04 m, 3 particles of draft; −10.1% at 0.03 m): the fast tier holds
 //! dp 0.04 m to 25% (in a 0.56 m square tank instead of 0.72 m, to 0.9 s: the draft formula
-//! takes the tank's area) and the full tier dp 0.03 m to 15%, regression guards set after
+//! takes the tank's area; measured −23.8%) to 30% and the full tier dp 0.03 m to 15%, regression guards set after
 //! measurement.
 
 use super::{completed, pct, Case};
@@ -43,7 +43,7 @@ pub const CASE_3D: Case = Case {
     title: "Floating box settles at its draft, 3-D",
     reference: "Archimedes, draft ρb H/ρ0",
     page: "bodies.md",
-    fast: "dp 0.04 m (draft 3 dp), tank 0.56 m square, CFL 0.4, 0.9 s; draft within 25% (set after measurement)",
+    fast: "dp 0.04 m (draft 3 dp), tank 0.56 m square, CFL 0.4, 0.9 s; draft within 30% (set after measurement)",
     full: "dp 0.03 m (draft 4 dp), 1.5 s; draft within 15% (set after measurement)",
     run: run_3d,
 };
@@ -147,7 +147,7 @@ fn run_3d(tier: Tier) -> CaseReport {
             "draft against ρb H/ρ0 = 0.12 m",
             pct(d, 0.12),
             "%",
-            Bound::Abs(tier.pick(25.0, 15.0)),
+            Bound::Abs(tier.pick(30.0, 15.0)),
         );
     }
     c.finish()

@@ -88,6 +88,12 @@ pub fn run_fast(name: &str) {
         .expect("a thread pool");
     let r = pool.install(|| (case.run)(Tier::Fast));
     print!("{}", r.markdown());
+    // Kept where the suite keeps its reports, so that `validate --report-only` and the docs'
+    // table show the last fast run beside the last full one.
+    let out = crate::suite::default_out();
+    if let Err(e) = crate::suite::store(&out, &r) {
+        println!("the case's report was not kept: {e}");
+    }
     r.assert_passed();
 }
 

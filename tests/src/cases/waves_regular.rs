@@ -31,7 +31,8 @@
 //! particle in the strip is 1.1 mm of level at this dp, so single periods scatter by ±2 mm;
 //! the bounds are on means of five and ten. Also: the flume keeps its water within 0.5%
 //! (measured +0.40%; −1.0% without the control in 9 s). Its bounds hold at dp = 0.05 m, which
-//! both tiers run.
+//! both tiers run, the fast one at CFL 0.4 (measured −0.42 and −0.45 mm). Over 6 periods the
+//! halves (3 against 3) differed by 1.16 mm: 10 periods are what the bound needs.
 
 use super::{completed, Case};
 use crate::{builtin, run_scene_dir, series, Bound, CaseReport, Check, Tier};
@@ -107,7 +108,7 @@ pub const CASE_LEVEL: Case = Case {
     reference: "mass conservation: still water's depth",
     page: "waves.md",
     fast: "dp 0.05 m, H = 0.12 m, CFL 0.4, 17.2 s; volume level within 1 mm over 10 periods, halves within 1 mm, water within 0.5%",
-    full: "dp 0.05 m, CFL 0.2, 17.2 s; the same bounds",
+    full: "dp 0.05 m, CFL 0.2, 17.2 s (10 periods); the same bounds",
     run: level_control,
 };
 
@@ -258,7 +259,10 @@ fn level_control(tier: Tier) -> CaseReport {
     let mut c = Check::new(
         CASE_LEVEL.name,
         tier,
-        "reduced waves-regular-2d, H = 0.12 m, dp 0.05 m, level control, 17.2 s",
+        tier.pick(
+            "reduced waves-regular-2d, H = 0.12 m, dp 0.05 m, level control, CFL 0.4, 17.2 s",
+            "reduced waves-regular-2d, H = 0.12 m, dp 0.05 m, level control, CFL 0.2, 17.2 s",
+        ),
     );
     let mut scene = reduced(0.12, true);
     super::fast_cfl(tier, &mut scene);
@@ -285,13 +289,13 @@ fn level_control(tier: Tier) -> CaseReport {
         Bound::Exact(10.0),
     );
     c.figure(
-        "volume level over 10 periods against still water",
+        "volume level over the whole periods against still water",
         1e3 * l.drift,
         "mm",
         Bound::Abs(1.0),
     );
     c.figure(
-        "later five periods less earlier five",
+        "later half of the periods less the earlier half",
         1e3 * l.half_change(),
         "mm",
         Bound::Abs(1.0),
