@@ -33,15 +33,16 @@ fast! {
     coupled_restart => "coupled-restart",
     floating_2d => "floating-2d",
     floating_3d => "floating-3d",
-    // Named to start early: the longest case, it would otherwise run alone at the end.
+    // The flume cases are the longest: named to start early (the harness runs tests in name
+    // order, two at a time), so that short ones fill the end instead of a long one alone.
     flume_3d_against_2d => "waves-3d-periodic",
+    flume_regular_h005 => "waves-regular-h005",
+    flume_regular_h012 => "waves-regular-h012",
+    flume_level_control => "waves-level-control",
+    flume_focused => "waves-focused",
     body_stability => "body-stability",
     hinged_cylinder_still => "hinged-cylinder-still",
     piston => "piston",
-    waves_regular_h005 => "waves-regular-h005",
-    waves_regular_h012 => "waves-regular-h012",
-    waves_level_control => "waves-level-control",
-    waves_focused => "waves-focused",
     open_still => "open-still",
     open_restart => "open-restart",
     current => "current",

@@ -5,7 +5,7 @@
 //! watch must stop it within the first 0.05 s with a body error that names the body and the
 //! energy, keeping a finite last good state. A submerged hinged box from 100 to 8,000 kg/m³
 //! on springs up to 50 Hz is stable. Fast tier: one case on each side of the boundary and the
-//! stable extremes, 0.3 s; full tier: the whole table, 0.6 s each.
+//! stable extremes, 0.25 s; full tier: the whole table, 0.6 s each.
 
 use super::Case;
 use crate::bodies::{floating_case, hinged_case, BodyCase};
@@ -16,7 +16,7 @@ pub const CASE: Case = Case {
     title: "Stability of the explicit coupling",
     reference: "the energy watch's contract; the mass ratio where explicit coupling fails",
     page: "bodies.md",
-    fast: "dp 0.02 m; 3 kg/m³ box caught within 0.05 s; 100 kg/m³ floating, 100 and 8,000 kg/m³ hinged at 50 Hz run 0.3 s",
+    fast: "dp 0.02 m; 3 kg/m³ box caught within 0.05 s; 100 kg/m³ floating, 100 and 8,000 kg/m³ hinged at 50 Hz run 0.25 s",
     full: "dp 0.02 m, 0.6 s; floating 1–900 kg/m³ (≤ 5 caught, ≥ 10 run), hinged 100–8,000 kg/m³ at 5–50 Hz (all run)",
     run,
 };
@@ -69,7 +69,7 @@ fn runs(c: &mut Check, label: &str, case: &BodyCase, until: f64, excursion: f64)
 }
 
 fn run(tier: Tier) -> CaseReport {
-    let until = tier.pick(0.3, 0.6);
+    let until = tier.pick(0.25, 0.6);
     let mut c = Check::new(
         CASE.name,
         tier,

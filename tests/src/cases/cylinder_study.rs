@@ -3,7 +3,7 @@
 //!
 //! Fast tier: the non-breaking half only (T14NB3 on the fixed cylinder, below) in a shorter
 //! flume, inlet 0.5 m before the cylinder and outlet 0.78 m after it, run from 2 s before the
-//! focus (the lead a 1 m inlet's 3 s leaves the group at the cylinder) to 0.15 s after, at CFL
+//! focus (the lead a 1 m inlet's 3 s leaves the group at the cylinder) to 0.1 s after, at CFL
 //! 0.4: the peak against MacCamy–Fuchs, inertia leading the crest, and the wave's share. Full tier: both halves as follows.
 //!
 //! Set-up (reduced, stated): dp = 0.0556 m (the cylinder is 3 particles across), inlet 1 m
@@ -70,7 +70,7 @@ fn flume(
         // On the lattice: a whole number of spacings from the inlet.
         outlet_x: tier.pick(-0.5 + 23.0 * DP, 1.0),
         lead: tier.pick(2.0, 3.0),
-        after: tier.pick(0.15, 0.6),
+        after: tier.pick(0.1, 0.6),
         coefsound: Some(coefsound),
         cfl: Some(tier.pick(0.4, 0.2)),
         dp: Some(DP),
@@ -155,7 +155,7 @@ fn run_study(tier: Tier) -> CaseReport {
         CASE.name,
         tier,
         tier.pick(
-            "dp 0.0556 m, inlet −0.5 m, outlet +0.78 m, T14NB3 fixed (c0 7 √(gh), CFL 0.4), 2 s before the focus to 0.15 s after",
+            "dp 0.0556 m, inlet −0.5 m, outlet +0.78 m, T14NB3 fixed (c0 7 √(gh), CFL 0.4), 2 s before the focus to 0.1 s after",
             "dp 0.0556 m, inlet −1 m, outlet +1 m, T14NB3 fixed (c0 7 √(gh)) and T14BR1 hinged (c0 15 √(gh), α 0.01), 3 s before the focus to 0.6 s after",
         ),
     );

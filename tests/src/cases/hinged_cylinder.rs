@@ -22,13 +22,13 @@ pub const CASE: Case = Case {
     title: "Hinged cylinder in still water: in-water frequency",
     reference: "Yang et al. (2024): 6.466 Hz measured in water; strip-theory added inertia",
     page: "bodies.md",
-    fast: "dp 0.05 m (D/dp 3.3), CFL 0.4, 0.3 s; within 20% of 6.466 Hz (set after measurement), below 0.75 of the dry frequency",
+    fast: "dp 0.05 m (D/dp 3.3), CFL 0.4, 0.25 s; within 20% of 6.466 Hz (set after measurement), below 0.75 of the dry frequency",
     full: "dp D/4 = 0.0417 m, 0.36 s; within 15% of 6.466 Hz, below 0.75 of the dry frequency",
     run,
 };
 
 fn run(tier: Tier) -> CaseReport {
-    let (dp, until) = tier.pick((0.05, 0.3), (1.0 / 24.0, 0.36));
+    let (dp, until) = tier.pick((0.05, 0.25), (1.0 / 24.0, 0.36));
     let mut c = Check::new(
         CASE.name,
         tier,

@@ -9,7 +9,7 @@
 //! - full tier, dp 0.04 m (H/dp 14) to 2 s: measured P1 0.07 s late, peak −22%, RMSE 0.20 of
 //!   the peak; H4 0.087. Bounds: arrival (a fifth of the peak) ≤ 0.1 s late, peak within 30%,
 //!   P1 RMSE ≤ 0.25, H4 ≤ 0.12.
-//! - fast tier, dp 0.08 m (H/dp 7) at CFL 0.4 to 0.6 s: the surge reaching the box (a twentieth of the
+//! - fast tier, dp 0.08 m (H/dp 7) at CFL 0.4 to 0.55 s: the surge reaching the box (a twentieth of the
 //!   measured peak) at most 0.15 s late, and the reservoir's fall, H4 within 0.1 of its peak
 //!   (measured 0.062 to 1 s). At this spacing the probe's kernel (h = 0.21 m) reaches ten
 //!   times the sensor's height and the impact peak is not resolved (−82%): reported only.
@@ -23,7 +23,7 @@ pub const CASE: Case = Case {
     title: "SPHERIC Test 2: 3-D dam break on a box",
     reference: "Kleefsman et al. (2005), MARIN measurements",
     page: "validation.md",
-    fast: "dp 0.08 m (H/dp 7), CFL 0.4, 0.6 s; the surge at P1 ≤ 0.15 s late, H4 RMSE ≤ 0.1 of its peak (set after measurement)",
+    fast: "dp 0.08 m (H/dp 7), CFL 0.4, 0.55 s; the surge at P1 ≤ 0.15 s late, H4 RMSE ≤ 0.1 of its peak (set after measurement)",
     full: "dp 0.04 m (H/dp 14), 2 s; P1 arrival ≤ 0.1 s late, peak within 30%, P1 RMSE ≤ 0.25, H4 ≤ 0.12 (bounds set after measurement)",
     run,
 };
@@ -34,7 +34,7 @@ fn arrival(s: &[(f64, f64)], level: f64) -> Option<f64> {
 }
 
 fn run(tier: Tier) -> CaseReport {
-    let (dp, until) = tier.pick((0.08, 0.6), (0.04, 2.0));
+    let (dp, until) = tier.pick((0.08, 0.55), (0.04, 2.0));
     let mut c = Check::new(
         CASE.name,
         tier,

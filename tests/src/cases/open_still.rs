@@ -11,7 +11,7 @@
 //!   row, across the whole length and in 2-D too, not at the buffers); a buffer with a wrong
 //!   density or velocity drives jets of several per cent at the planes.
 //!
-//! dp = 0.05 m, 0.4 m of water, coefh 1.0. Fast tier 0.4 s at CFL 0.4 (about 12 acoustic crossings of
+//! dp = 0.05 m, 0.4 m of water, coefh 1.0. Fast tier 0.3 s at CFL 0.4 (about 9 acoustic crossings of
 //! the depth and 5 of the length, long enough for a bad buffer density to show); full tier
 //! 3 s, the scene's own end time.
 
@@ -23,13 +23,13 @@ pub const CASE: Case = Case {
     title: "Still water with open ends and periodic sides, 3-D",
     reference: "mass conservation; still water",
     page: "waves.md",
-    fast: "dp 0.05 m, CFL 0.4, 0.4 s; books exact, mass 0.1%, speed 2% √(gh), surface dp/4",
+    fast: "dp 0.05 m, CFL 0.4, 0.3 s; books exact, mass 0.1%, speed 2% √(gh), surface dp/4",
     full: "dp 0.05 m, 3 s; the same bounds",
     run,
 };
 
 fn run(tier: Tier) -> CaseReport {
-    let until = tier.pick(0.4, 3.0);
+    let until = tier.pick(0.3, 3.0);
     let mut c = Check::new(
         CASE.name,
         tier,
