@@ -160,13 +160,15 @@ impl CaseReport {
     /// The figures as a Markdown table.
     pub fn markdown(&self) -> String {
         let mut s = String::from("| figure | measured | bound | |\n|---|---|---|---|\n");
+        // A pipe inside a cell would end it.
+        let cell = |t: &str| t.replace('|', "\\|");
         for f in &self.figures {
             s += &format!(
                 "| {} | {} {} | {} | {} |\n",
-                f.name,
+                cell(&f.name),
                 num(f.value),
                 f.unit,
-                f.bound,
+                cell(&f.bound.to_string()),
                 if f.bound == Bound::Report {
                     ""
                 } else if f.pass {
