@@ -131,6 +131,14 @@ impl CaseReport {
         self.errors.is_empty() && self.figures.iter().all(|f| f.pass)
     }
 
+    pub fn verdict(&self) -> &'static str {
+        if self.passed() {
+            "pass"
+        } else {
+            "FAIL"
+        }
+    }
+
     /// Panics listing every figure out of its bound: what a fast-tier test calls last.
     pub fn assert_passed(&self) {
         let bad: Vec<String> = self
@@ -265,7 +273,7 @@ impl Check {
         println!(
             "== {}: {} in {:.0} s",
             self.report.case,
-            if self.report.passed() { "pass" } else { "FAIL" },
+            self.report.verdict(),
             self.report.runtime_s
         );
         self.report

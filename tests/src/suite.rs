@@ -3,7 +3,7 @@
 //! JSON report and the generated blocks of the docs from what was measured.
 
 use crate::cases::{self, Case};
-use crate::report::{num, CaseReport, Tier};
+use crate::report::{CaseReport, Check, Tier};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -52,17 +52,11 @@ pub fn run_case(case: &Case, tier: Tier) -> CaseReport {
                 .cloned()
                 .or_else(|| p.downcast_ref::<&str>().map(|s| s.to_string()))
                 .unwrap_or_else(|| "the case panicked".into());
-            CaseReport {
-                case: case.name.into(),
-                tier,
-                setting: tier.pick(case.fast, case.full).into(),
-                figures: vec![],
-                errors: vec![format!("panicked: {msg}")],
-                runtime_s: t.elapsed().as_secs_f64(),
-                finished: humantime::format_rfc3339_seconds(std::time::SystemTime::now())
-                    .to_string(),
-                program_version: env!("CARGO_PKG_VERSION").into(),
-            }
+            let mut c = Check::new(case.name, tier, tier.pick(case.fast, case.full));
+            c.error(format!("panicked: {msg}"));
+            let mut r = c.finish();
+            r.runtime_s = t.elapsed().as_secs_f64();
+            r
         }
     }
 }
@@ -83,7 +77,7 @@ pub fn run(
                 println!(
                     "{head}: finished {} ({}), not rerun",
                     r.finished,
-                    verdict(&r)
+                    r.verdict()
                 );
                 done.push(r);
                 continue;
@@ -100,19 +94,11 @@ pub fn run(
         );
         let r = run_case(case, tier);
         print!("{}", r.markdown());
-        println!("{head}: {} in {:.0} s", verdict(&r), r.runtime_s);
+        println!("{head}: {} in {:.0} s", r.verdict(), r.runtime_s);
         store(out, &r)?;
         done.push(r);
     }
     Ok(done)
-}
-
-fn verdict(r: &CaseReport) -> &'static str {
-    if r.passed() {
-        "pass"
-    } else {
-        "FAIL"
-    }
 }
 
 fn date(r: &CaseReport) -> &str {
@@ -135,7 +121,7 @@ fn cell(r: Option<&CaseReport>) -> String {
                 .count();
             format!(
                 "{} ({passed}/{judged} figures, {:.0} s, {})",
-                verdict(r),
+                r.verdict(),
                 r.runtime_s,
                 date(r)
             )
@@ -178,7 +164,7 @@ pub fn case_block(out: &Path, name: &str) -> String {
             r.setting,
             date(&r),
             r.runtime_s,
-            verdict(&r),
+            r.verdict(),
             r.markdown()
         ),
     }
@@ -205,7 +191,7 @@ pub fn write_report(out: &Path) -> Result<(), String> {
                     r.setting,
                     r.finished,
                     r.runtime_s,
-                    verdict(&r),
+                    r.verdict(),
                     r.markdown()
                 );
                 all.push(r);
@@ -270,14 +256,4 @@ fn fill_blocks(text: &str, out: &Path) -> String {
         rest = &rest[close + CLOSE.len()..];
     }
     s + rest
-}
-
-/// Figures in a sentence, for progress lines and logs.
-pub fn brief(r: &CaseReport) -> String {
-    r.figures
-        .iter()
-        .take(3)
-        .map(|f| format!("{} {} {}", f.name, num(f.value), f.unit))
-        .collect::<Vec<_>>()
-        .join("; ")
 }

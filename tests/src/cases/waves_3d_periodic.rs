@@ -85,17 +85,13 @@ pub fn flume(dim: u32, height: f64, dp: f64, until: f64, size: Size) -> scenario
     };
     max[1] = width;
     min[2] = min[2].min(-thickness);
+    // The inlet's buffer layers (and the bed under them) reach further upstream at a coarse dp.
+    let reach = s.inlet.as_ref().map_or(0.0, |i| i.layers as f64 * dp);
+    min[0] = min[0].min(-reach - dp);
     let low = min[2];
     if let Some(d) = s.domain.as_mut() {
         d.min[2] = d.min[2].min(low - 2.0 * dp);
-    }
-    // The inlet's buffer layers (and the bed under them) reach further upstream at a coarse dp.
-    let reach = s.inlet.as_ref().map_or(0.0, |i| i.layers as f64 * dp);
-    if let Some(d) = s.domain.as_mut() {
         d.min[0] = d.min[0].min(-reach - 2.0 * dp);
-    }
-    if let Wall::Box { min, .. } = &mut s.walls[0] {
-        min[0] = min[0].min(-reach - dp);
     }
     s.damping[0].x0 = size.damping_x0;
     s.damping[0].x1 = end;
