@@ -12,8 +12,9 @@ pub mod suite;
 pub use report::{Bound, CaseReport, Check, Tier};
 
 use scenarios::build::build;
-use scenarios::runner::{run, RunOptions, RunResult, Series};
+use scenarios::runner::{run_shown, RunOptions, RunResult, Series};
 use scenarios::scene::Scene;
+use scenarios::simulation::Simulation;
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::OnceLock;
@@ -62,7 +63,6 @@ pub fn scratch_options(tag: &str, until: f64) -> RunOptions {
         out: scratch_dir(tag),
         until: Some(until),
         vtk: false,
-        progress: false,
     }
 }
 
@@ -78,9 +78,8 @@ pub fn run_scene(scene: &Scene, dp: Option<f64>, until: Option<f64>, tag: &str) 
         out: scratch_dir(tag),
         until,
         vtk: false,
-        progress: progress(),
     };
-    run(b, None, &opts).expect("run completes its I/O")
+    run_shown(b, None, &opts, progress()).expect("run completes its I/O")
 }
 
 /// As `run_scene`, also returning the run directory (for `compare waves` analyses).
@@ -106,13 +105,12 @@ pub fn series<'a>(r: &'a RunResult, name: &str) -> &'a Series {
 /// with T ≤ t_max: (mean |ΔZ|/Z, max |ΔZ|/Z, mean signed ΔZ/Z). `front` is (t, x_front) in
 /// seconds and metres, `l` the column width.
 pub fn front_error(front: &Series, l: f64, g: f64, file: &str, t_max: f64) -> (f64, f64, f64) {
-    let rows =
-        scenarios::compare::read_table(&reference_dir().join(file)).expect("reference table");
+    let rows = studies::compare::read_table(&reference_dir().join(file)).expect("reference table");
     let s = (2.0 * g / l).sqrt();
     let sim: Vec<(f64, f64)> = front.iter().map(|(t, v)| (t * s, v[0] / l)).collect();
     let mut errs = vec![];
     for r in rows.iter().filter(|r| r[0] <= t_max) {
-        let z = scenarios::compare::interp(&sim, r[0])
+        let z = studies::compare::interp(&sim, r[0])
             .expect("simulated front covers the reference window");
         errs.push((z - r[1]) / r[1]);
     }
@@ -159,32 +157,35 @@ pub fn dam_break_survival_c(
     scene.physics.alpha = alpha;
     scene.physics.delta = delta;
     let mut b = build(&scene, Some(0.146 / ratio)).expect("scene builds");
-    let mut s = sph_core::Scratch::new(&b.model);
+    let dp = b.model.dp;
+    let mut sim = Simulation::of(&mut b).expect("a scene without bodies");
     let mut failure = None;
     let l: f64 = 0.146;
     let t2 = 2.0 / (2.0 * 9.81 / l).sqrt();
     let mut front_at_t2 = None;
-    while b.state.time < until {
-        if let Err(e) = sph_core::step(&b.model, &mut b.state, &mut s) {
+    while sim.time() < until {
+        if let Err(e) = sim.step() {
             failure = Some(e);
             break;
         }
-        if front_at_t2.is_none() && b.state.time >= t2 {
-            let p = &b.state.particles;
+        if front_at_t2.is_none() && sim.time() >= t2 {
+            sim.read_back();
+            let p = &sim.state().particles;
             let x = (0..p.len())
                 .filter(|&i| p.kind[i] == sph_core::Kind::Fluid)
                 .map(|i| p.pos[i][0])
                 .fold(f64::NEG_INFINITY, f64::max);
-            front_at_t2 = Some((x + 0.5 * b.model.dp) / l);
+            front_at_t2 = Some((x + 0.5 * dp) / l);
         }
     }
-    let p = &b.state.particles;
+    let state = sim.into_state();
+    let p = &state.particles;
     let state_finite = p.pos.iter().all(|x| x.iter().all(|v| v.is_finite()))
         && p.vel.iter().all(|x| x.iter().all(|v| v.is_finite()))
         && p.rho.iter().all(|r| r.is_finite());
     Survival {
-        reached: b.state.time,
-        steps: b.state.step,
+        reached: state.time,
+        steps: state.step,
         failure,
         state_finite,
         front_at_t2,

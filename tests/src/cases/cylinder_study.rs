@@ -35,8 +35,8 @@
 use super::Case;
 use crate::bodies::{period, records, up_crossings};
 use crate::{builtin, run_scene, scratch_dir, Bound, CaseReport, Check, Tier};
-use scenarios::study::cylinder::{run_case, smooth, CaseResult, WAVE_BAND};
-use scenarios::study::flume::{CylinderModel, Flume};
+use studies::cylinder::{run_case, smooth, CaseResult, WAVE_BAND};
+use studies::flume::{CylinderModel, Flume};
 use waves::PaperCase;
 
 pub const CASE: Case = Case {

@@ -8,7 +8,7 @@
 use super::Case;
 use crate::{builtin, Bound, CaseReport, Check, Tier};
 use scenarios::build::build;
-use sph_core::{Kind, Scratch};
+use sph_core::{Compute, Cpu, Kind};
 
 pub const CASE: Case = Case {
     name: "diffusion",
@@ -25,14 +25,14 @@ fn max_interior_drho(eos: &str, diffusion: &str) -> f64 {
     scene.physics.eos = serde_json::from_str(&format!("\"{eos}\"")).unwrap();
     scene.physics.diffusion = serde_json::from_str(&format!("\"{diffusion}\"")).unwrap();
     let mut b = build(&scene, None).unwrap();
-    let mut s = Scratch::new(&b.model);
-    s.ensure_sorted(&mut b.state);
+    let mut s = Cpu::new(&b.model);
+    s.sort(&b.model, &mut b.state);
     let p = &b.state.particles;
     let press: Vec<f32> = p.rho.iter().map(|&r| b.model.eos.pressure_f32(r)).collect();
     let mut d = vec![];
     let mut packed = vec![];
     sph_core::interact::pack(&b.model, p, &press, &mut packed);
-    sph_core::interact::interact(&b.model, &s.grid, &packed, &[], &mut d);
+    sph_core::interact::interact(&b.model, s.grid(), &packed, &[], &mut d);
     (0..p.len())
         .filter(|&i| p.kind[i] == Kind::Fluid)
         .map(|i| d[i].drho.abs() as f64)

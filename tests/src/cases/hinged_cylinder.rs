@@ -76,7 +76,7 @@ fn run(tier: Tier) -> CaseReport {
         "",
         Bound::AtMost(0.75),
     );
-    match scenarios::study::spectrum::amplitude_spectrum(&a, 1e-3)
+    match studies::spectrum::amplitude_spectrum(&a, 1e-3)
         .and_then(|sp| sp.peak(2.0, 20.0).map(|p| (p.0, sp.resolution)))
     {
         Some((fs, res)) => {

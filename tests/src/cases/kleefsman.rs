@@ -16,7 +16,7 @@
 
 use super::Case;
 use crate::{builtin, reference_dir, run_scene_dir, Bound, CaseReport, Check, Tier};
-use scenarios::compare::{gauge_series, kleefsman, read_table};
+use studies::compare::{gauge_series, kleefsman, read_table};
 
 pub const CASE: Case = Case {
     name: "kleefsman",

@@ -144,8 +144,8 @@ pub(crate) fn books(c: &mut Check, r: &RunResult, net: Option<f64>) {
 pub(crate) fn analysed(
     c: &mut Check,
     dir: &std::path::Path,
-) -> Option<scenarios::compare_waves::WaveReport> {
-    match scenarios::compare_waves::analyse(dir) {
+) -> Option<studies::compare_waves::WaveReport> {
+    match studies::compare_waves::analyse(dir) {
         Ok(rep) => Some(rep),
         Err(e) => {
             c.error(format!("analysis: {e}"));

@@ -52,7 +52,7 @@ fn run(tier: Tier) -> CaseReport {
     if !completed(&mut c, &r) {
         return c.finish();
     }
-    let b = scenarios::body_bands::BandLoads::read(&dir, "plate").expect("band record");
+    let b = studies::body_bands::BandLoads::read(&dir, "plate").expect("band record");
     let mean_fx = |k: usize| {
         let v: Vec<f64> = b
             .rows

@@ -22,9 +22,9 @@
 
 use super::{completed, Case};
 use crate::{builtin, run_scene_dir, Bound, CaseReport, Check, Tier};
-use scenarios::compare_pair::{against, markdown};
-use scenarios::compare_waves::analyse;
 use scenarios::scene::{Domain, FluidBlock, Wall};
+use studies::compare_pair::{against, markdown};
+use studies::compare_waves::analyse;
 
 /// Elevation gauges between the inlet and L (m); L itself is the scene's `eta_1L`.
 const NEAR_GAUGES: [f64; 3] = [0.25, 0.5, 1.0];

@@ -23,8 +23,8 @@
 
 use super::{completed, Case};
 use crate::{builtin, run_scene_dir, scratch_dir, Bound, CaseReport, Check, Tier};
-use scenarios::compare_waves::analyse;
-use scenarios::study::focus::{study, Options};
+use studies::compare_waves::analyse;
+use studies::focus::{study, Options};
 
 pub const CASE: Case = Case {
     name: "waves-focused",

@@ -1,0 +1,445 @@
+//! The coupled body motion: loads to the graph, kinematics back to the particles.
+
+use crate::attach::{Attachment, Table};
+use crate::energy::EnergyWatch;
+use crate::error::CouplingError;
+use crate::record::BodyRecord;
+use mbd::math::DVec3;
+use mbd::{BodyGraph, BodyId, BodyState, ElementId, Snapshot, Support, Wrench};
+use serde::{Deserialize, Serialize};
+use sph_core::{BodyFailure, BodyMotion, BodyParticles, Model, Stage};
+
+/// Settings of the coupling itself (the scene's `coupling` block).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CouplingConfig {
+    /// dt is at most this fraction of the shortest natural period the graph declares.
+    pub period_fraction: f64,
+    /// Steps between energy checks.
+    pub energy_every: u64,
+    /// Energy gain that stops the run (J; J/m in 2-D); None: the bodies' initial kinetic and
+    /// elastic energy plus Σ m|g|dp (lifting every body by one particle spacing), the smallest
+    /// energy the fluid can hand a body with no instability.
+    pub energy_tolerance: Option<f64>,
+    /// Off where energy enters uncounted (an open-boundary inlet).
+    pub energy_watch: bool,
+}
+
+impl Default for CouplingConfig {
+    fn default() -> Self {
+        CouplingConfig {
+            period_fraction: 0.02,
+            energy_every: 10,
+            energy_tolerance: None,
+            energy_watch: true,
+        }
+    }
+}
+
+/// What a checkpoint keeps of the coupling: the graph's state, the last loads and the watch.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct CouplerState {
+    pub graph: Snapshot,
+    pub last: Vec<Wrench>,
+    pub watch: EnergyWatch,
+    /// The last band loads; absent from checkpoints written before bands existed.
+    #[serde(default)]
+    pub last_bands: Vec<Vec<DVec3>>,
+}
+
+pub struct Coupler {
+    graph: BodyGraph,
+    bodies: Vec<BodyId>,
+    /// The element that holds each body (its angle and reaction are reported).
+    holders: Vec<Option<ElementId>>,
+    /// Prescribed bodies: the work they do on the fluid is energy put in.
+    kinematic: Vec<bool>,
+    table: Table,
+    ghosts: Vec<[f32; 3]>,
+    mass: f64,
+    start: Option<Snapshot>,
+    loads: Vec<Wrench>,
+    coms: Vec<DVec3>,
+    /// Each body's state, refreshed before its particles and ghosts are placed (kept so the
+    /// step loop does not allocate).
+    states: Vec<BodyState>,
+    /// The corrector loads of the last accepted step.
+    last: Vec<Wrench>,
+    /// Each body's band edges (empty: no bands), and the force on each band.
+    band_edges: Vec<Vec<f64>>,
+    bands: Vec<Vec<DVec3>>,
+    last_bands: Vec<Vec<DVec3>>,
+    work_pending: f64,
+    dt_limit: f64,
+    watch: EnergyWatch,
+}
+
+impl Coupler {
+    /// Couples `graph` to the particles listed in `attachments` (one per body, in the order
+    /// results are reported). `ghosts` are the model's mirror vectors by particle id.
+    pub fn new(
+        graph: BodyGraph,
+        attachments: Vec<Attachment>,
+        model: &Model,
+        config: CouplingConfig,
+    ) -> Result<Self, CouplingError> {
+        for a in &attachments {
+            let name = graph.body_name(a.body).to_string();
+            if a.particles.is_empty() {
+                return Err(CouplingError::Body {
+                    body: name,
+                    what: "has no particles at this dp".into(),
+                });
+            }
+            if let Some(p) = a
+                .particles
+                .iter()
+                .find(|p| p.id as usize >= model.ghost.len())
+            {
+                return Err(CouplingError::Body {
+                    body: name,
+                    what: format!("particle id {} is not a boundary particle", p.id),
+                });
+            }
+            let e = &a.bands;
+            if e.len() == 1
+                || e.iter().any(|z| !z.is_finite())
+                || e.windows(2).any(|w| w[0] >= w[1])
+            {
+                return Err(CouplingError::Body {
+                    body: name,
+                    what: format!(
+                        "load band edges {e:?}: need none, or at least two, finite and strictly \
+                         increasing"
+                    ),
+                });
+            }
+        }
+        let band_edges: Vec<Vec<f64>> = attachments.iter().map(|a| a.bands.clone()).collect();
+        let bands: Vec<Vec<DVec3>> = band_edges
+            .iter()
+            .map(|e| vec![DVec3::ZERO; e.len().saturating_sub(1)])
+            .collect();
+        let bodies: Vec<BodyId> = attachments.iter().map(|a| a.body).collect();
+        let holders = bodies
+            .iter()
+            .map(|&b| graph.support(b).map(|s| s.1))
+            .collect();
+        let kinematic = bodies
+            .iter()
+            .map(|&b| matches!(graph.support(b), Some((Support::Kinematic, _))))
+            .collect();
+        let f_max = graph.natural_frequencies().first().map_or(0.0, |&(_, f)| f);
+        let dt_limit = if f_max > 0.0 {
+            config.period_fraction / f_max
+        } else {
+            f64::INFINITY
+        };
+        // Fixed and prescribed bodies have no dynamics to go unstable: only a scene with a free
+        // or jointed body is watched.
+        let dynamic: Vec<BodyId> = bodies
+            .iter()
+            .copied()
+            .filter(|&b| {
+                !matches!(
+                    graph.support(b),
+                    Some((Support::Fixed | Support::Kinematic, _))
+                )
+            })
+            .collect();
+        let tolerance = config.energy_tolerance.unwrap_or_else(|| {
+            let e = graph.energy();
+            let lift: f64 = dynamic
+                .iter()
+                .map(|&b| graph.mass(b).mass * model.g_abs() * model.dp)
+                .sum();
+            e.kinetic + e.elastic + lift
+        });
+        let watched = config.energy_watch && !dynamic.is_empty();
+        let n = bodies.len();
+        let mut c = Coupler {
+            table: Table::new(&attachments),
+            graph,
+            bodies,
+            holders,
+            kinematic,
+            ghosts: model.ghost.clone(),
+            mass: model.mass,
+            start: None,
+            loads: vec![Wrench::ZERO; n],
+            coms: vec![DVec3::ZERO; n],
+            states: Vec::with_capacity(n),
+            last: vec![Wrench::ZERO; n],
+            band_edges,
+            last_bands: bands.clone(),
+            bands,
+            work_pending: 0.0,
+            dt_limit,
+            watch: EnergyWatch::new(config.energy_every, tolerance, watched),
+        };
+        c.refresh_states();
+        c.turn_ghosts();
+        Ok(c)
+    }
+
+    pub fn graph(&self) -> &BodyGraph {
+        &self.graph
+    }
+
+    pub fn watch(&self) -> &EnergyWatch {
+        &self.watch
+    }
+
+    /// The body names, in report order.
+    pub fn names(&self) -> Vec<String> {
+        self.bodies
+            .iter()
+            .map(|&b| self.graph.body_name(b).to_string())
+            .collect()
+    }
+
+    /// Puts every body particle where its body is now (at the start of a run: a hinge may start
+    /// deflected; after a restore from a checkpoint).
+    pub fn place(&mut self, parts: &mut BodyParticles) {
+        self.refresh_states();
+        self.move_particles(parts);
+        self.turn_ghosts();
+    }
+
+    /// One record per body: its state now and the last step's loads.
+    pub fn records(&self, time: f64) -> Vec<BodyRecord> {
+        self.bodies
+            .iter()
+            .enumerate()
+            .map(|(k, &b)| {
+                let s = self.graph.body_state(b);
+                let j = self.holders[k].and_then(|e| self.graph.joint_state(e));
+                BodyRecord {
+                    time,
+                    com: s.com,
+                    rotation: s.rotation,
+                    angle: j.map_or(0.0, |j| j.angle),
+                    linvel: s.linvel,
+                    angvel: s.angvel,
+                    fluid: self.last[k],
+                    reaction_force: j.map_or(DVec3::ZERO, |j| j.reaction_force),
+                    reaction_torque: j.map_or(DVec3::ZERO, |j| j.reaction_torque),
+                }
+            })
+            .collect()
+    }
+
+    /// Body `k`'s load band edges (empty: none) and the last accepted step's force on each
+    /// band (N; per metre of width in 2-D), in the order of [`Coupler::names`].
+    pub fn bands(&self, k: usize) -> (&[f64], &[DVec3]) {
+        (&self.band_edges[k], &self.last_bands[k])
+    }
+
+    pub fn save(&self) -> CouplerState {
+        CouplerState {
+            graph: self.graph.snapshot(),
+            last: self.last.clone(),
+            watch: self.watch.clone(),
+            last_bands: self.last_bands.clone(),
+        }
+    }
+
+    pub fn load(&mut self, s: &CouplerState) -> Result<(), CouplingError> {
+        if s.last.len() != self.last.len() {
+            return Err(CouplingError::State(format!(
+                "{} bodies saved, {} in the scene",
+                s.last.len(),
+                self.last.len()
+            )));
+        }
+        self.graph.restore(&s.graph)?;
+        self.last.clone_from(&s.last);
+        let same_bands = s.last_bands.len() == self.bands.len()
+            && s.last_bands
+                .iter()
+                .zip(&self.bands)
+                .all(|(a, b)| a.len() == b.len());
+        if same_bands {
+            self.last_bands.clone_from(&s.last_bands);
+        }
+        self.watch = s.watch.clone();
+        self.refresh_states();
+        self.turn_ghosts();
+        Ok(())
+    }
+
+    fn failure(&self, what: String, cause: &str) -> BodyFailure {
+        let names = self.names().join(", ");
+        let com = self
+            .bodies
+            .first()
+            .map_or(DVec3::ZERO, |&b| self.graph.body_state(b).com);
+        BodyFailure {
+            body: names,
+            what,
+            cause: cause.to_string(),
+            position: [com.x, com.y, com.z],
+            value: f64::NAN,
+            limit: f64::NAN,
+        }
+    }
+
+    fn refresh_states(&mut self) {
+        self.states.clear();
+        let g = &self.graph;
+        self.states
+            .extend(self.bodies.iter().map(|&b| g.body_state(b)));
+    }
+
+    /// Moves `parts` to their bodies' poses in `states`.
+    fn move_particles(&self, parts: &mut BodyParticles) {
+        let states = &self.states;
+        for k in 0..parts.len() {
+            let Some(slot) = self.table.get(parts.id[k]) else {
+                continue;
+            };
+            let s = &states[slot.body as usize];
+            let r = slot.reference;
+            let x = s.to_world(DVec3::new(r[0], r[1], r[2]));
+            let v = s.velocity_at(x);
+            parts.pos[k] = [x.x, x.y, x.z];
+            parts.vel[k] = [v.x as f32, v.y as f32, v.z as f32];
+        }
+    }
+
+    /// Mirror vectors of every body particle at its body's rotation in `states`.
+    fn turn_ghosts(&mut self) {
+        let (states, table, ghosts) = (&self.states, &self.table, &mut self.ghosts);
+        let lo = table.lo as usize;
+        for (k, slot) in table.slots.iter().enumerate() {
+            let Some(slot) = slot else { continue };
+            let g = slot.ghost;
+            if g == [0.0; 3] {
+                continue;
+            }
+            let w = states[slot.body as usize].rotation * DVec3::new(g[0], g[1], g[2]);
+            ghosts[lo + k] = [w.x as f32, w.y as f32, w.z as f32];
+        }
+    }
+
+    fn step_graph(&mut self, dt: f64) -> Result<(), BodyFailure> {
+        for (k, &b) in self.bodies.iter().enumerate() {
+            self.graph.set_wrench(b, self.loads[k]);
+        }
+        self.graph.step(dt).map_err(|e| {
+            self.failure(
+                format!("the body solver failed: {e}"),
+                "a non-finite or huge fluid load: usually the fluid went unstable next to the body, \
+                 or the body is far too light for the water around it",
+            )
+        })
+    }
+}
+
+impl BodyMotion for Coupler {
+    fn dt_limit(&self) -> f64 {
+        self.dt_limit
+    }
+
+    fn ghosts(&self) -> &[[f32; 3]] {
+        &self.ghosts
+    }
+
+    fn advance(
+        &mut self,
+        stage: Stage,
+        dt: f64,
+        parts: &mut BodyParticles,
+    ) -> Result<(), BodyFailure> {
+        for (k, &b) in self.bodies.iter().enumerate() {
+            self.coms[k] = self.graph.body_state(b).com;
+        }
+        crate::loads::sum(
+            &self.table,
+            self.mass,
+            parts,
+            &self.coms,
+            crate::loads::Sums {
+                wrenches: &mut self.loads,
+                bands: &mut self.bands,
+            },
+        );
+        if let Some(k) = self.loads.iter().position(|w| !w.is_finite()) {
+            let name = self.graph.body_name(self.bodies[k]).to_string();
+            return Err(self.failure(
+                format!("non-finite fluid load on `{name}`"),
+                "the fluid next to the body went non-finite",
+            ));
+        }
+        match stage {
+            Stage::Predictor => {
+                self.start = Some(self.graph.snapshot());
+                self.step_graph(0.5 * dt)?;
+            }
+            Stage::Corrector => {
+                if let Some(s) = &self.start {
+                    self.graph
+                        .restore(s)
+                        .map_err(|e| self.failure(e.to_string(), "internal"))?;
+                }
+                self.step_graph(dt)?;
+                self.last.clone_from(&self.loads);
+                self.last_bands.clone_from(&self.bands);
+                self.work_pending = 0.0;
+                for (k, &b) in self.bodies.iter().enumerate() {
+                    if self.kinematic[k] {
+                        let s = self.graph.body_state(b);
+                        let w = self.loads[k];
+                        // The fluid pushes the body with F; the body does −F·V on the fluid.
+                        self.work_pending -= (w.force.dot(s.linvel) + w.torque.dot(s.angvel)) * dt;
+                    }
+                }
+            }
+        }
+        self.refresh_states();
+        self.move_particles(parts);
+        self.turn_ghosts();
+        Ok(())
+    }
+
+    fn finish(
+        &mut self,
+        time: f64,
+        fluid_energy: &mut dyn FnMut() -> f64,
+    ) -> Result<(), BodyFailure> {
+        self.watch.work_in += self.work_pending;
+        self.work_pending = 0.0;
+        if !self.watch.due() {
+            return Ok(());
+        }
+        let e = fluid_energy() + self.graph.energy().total();
+        match self.watch.observe(e) {
+            None => Ok(()),
+            Some(gain) => {
+                let mut f = self.failure(
+                    format!(
+                        "the energy of fluid and bodies grew by {gain:.4e} J (limit {:.4e} J) by \
+                         t = {time:.5} s with no work put in",
+                        self.watch.tolerance
+                    ),
+                    "the explicit fluid–body coupling is unstable: a body too light for the water \
+                     it moves (its added mass well above its own mass) or a spring too stiff for \
+                     the time step; make the body heavier or stiffer in inertia, lower cfl or \
+                     coupling.period_fraction, or check the body's mass and inertia",
+                );
+                f.value = gain;
+                f.limit = self.watch.tolerance;
+                Err(f)
+            }
+        }
+    }
+
+    fn rollback(&mut self) {
+        if let Some(s) = self.start.take() {
+            // The snapshot is from this graph: restoring cannot fail.
+            let _ = self.graph.restore(&s);
+        }
+        self.work_pending = 0.0;
+        self.refresh_states();
+        self.turn_ghosts();
+    }
+}

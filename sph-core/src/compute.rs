@@ -1,0 +1,87 @@
+//! The compute seam: what one step needs computed, whatever computes it.
+//!
+//! [`crate::step::step`] is the symplectic predictor–corrector written once, over this trait;
+//! [`crate::cpu::Cpu`] (rayon) is its first implementation and the reference a device backend
+//! is checked against. The particle arrays passed in are the run's particles: the CPU backend
+//! computes on them in place. A device backend keeps them on the device between steps and
+//! brings the host arrays up to date in [`Compute::read_back`], which the `Simulation` calls
+//! only where an observer reads (gauges, VTK, checkpoints), never inside a step.
+
+use crate::bodies::{BodyParticles, Stage};
+use crate::grid::Grid;
+use crate::model::Model;
+use crate::open::OpenBoundaries;
+use crate::particles::Particles;
+use crate::state::State;
+
+/// What one evaluation of the interactions found.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Forces {
+    /// The time step these forces allow: CFL · min(force limit, acoustic–viscous limit).
+    pub dt: f64,
+    /// Pairs closer than 2h evaluated (each direction).
+    pub pairs: u64,
+}
+
+pub trait Compute: Send {
+    /// The backend in words, for logs and `summary.json` (e.g. "cpu (rayon, 2 threads)").
+    fn describe(&self) -> String;
+
+    /// Orders the particles by cell (if they moved since the last sort) and drops those that
+    /// left the domain, counting them in `state`; returns how many were dropped.
+    fn sort(&mut self, model: &Model, state: &mut State) -> usize;
+
+    /// Keeps the particles at the start of the step: the corrector integrates from them and a
+    /// refused step goes back to them ([`Compute::restore`]).
+    fn begin_step(&mut self, p: &Particles);
+
+    /// The forces block both halves of the step share: the wall refresh (mDBC ghosts, turned
+    /// with the bodies in `ghosts`), the equation of state, the interactions and the dt they
+    /// allow.
+    fn forces(
+        &mut self,
+        model: &Model,
+        stage: Stage,
+        ghosts: &[[f32; 3]],
+        p: &mut Particles,
+    ) -> Forces;
+
+    /// Predictor: fluid from n to n + ½ with the last forces (DBC walls: density only).
+    fn predict(&mut self, model: &Model, dt: f64, p: &mut Particles);
+
+    /// Corrector: fluid from the state at n to n + 1 with the forces at n + ½.
+    fn correct(&mut self, model: &Model, dt: f64, p: &mut Particles);
+
+    /// The body particles in the current order with the fluid's acceleration on each from the
+    /// last [`Compute::forces`]; a body solver moves them and [`Compute::place_bodies`] writes
+    /// them back.
+    fn bodies(&mut self, p: &Particles) -> &mut BodyParticles;
+
+    /// Writes the body particles' positions and velocities from [`Compute::bodies`] back.
+    fn place_bodies(&mut self, p: &mut Particles);
+
+    /// The damping zones, after the corrector.
+    fn damp(&mut self, model: &Model, dt: f64, p: &mut Particles);
+
+    /// Back to the start of the step (same order).
+    fn restore(&mut self, p: &mut Particles);
+
+    /// Index of the fluid particle with the largest acceleration in the last forces (where a
+    /// collapsing dt is reported).
+    fn fastest(&self, p: &Particles) -> usize;
+
+    /// The open boundaries' buffer update after a step of length dt (same particle order as
+    /// the step).
+    fn open_update(&mut self, open: &OpenBoundaries, model: &Model, state: &mut State, dt: f64);
+
+    /// Brings `state`'s particles up to date, in the order they are (VTK frames,
+    /// checkpoints).
+    fn read_back(&mut self, state: &mut State);
+
+    /// Brings `state`'s particles up to date and in cell order, for the gauges; the grid
+    /// returned matches that order.
+    fn view(&mut self, model: &Model, state: &mut State) -> &Grid;
+
+    /// Bytes held per particle by the particles and the backend's buffers.
+    fn bytes_per_particle(&self, n: usize) -> f64;
+}

@@ -1,0 +1,265 @@
+//! The CPU backend: the step's stages over the host particle arrays, in parallel with rayon.
+//! Every reduction gathers per particle or sums in a fixed order, so the same state gives the
+//! same bits for any thread count.
+
+mod integrate;
+
+use crate::bodies::{BodyParticles, Stage};
+use crate::compute::{Compute, Forces};
+use crate::grid::Grid;
+use crate::interact::{interact, pack, Deriv, Packed};
+use crate::mdbc;
+use crate::model::{Model, WallTreatment};
+use crate::open::OpenBoundaries;
+use crate::particles::{Kind, Particles};
+use crate::state::State;
+use rayon::prelude::*;
+
+/// Every buffer a step needs, kept between steps so the loop never allocates.
+#[derive(Clone, Debug, Default)]
+pub struct Cpu {
+    grid: Grid,
+    pos_pre: Vec<[f64; 3]>,
+    vel_pre: Vec<[f32; 3]>,
+    rho_pre: Vec<f32>,
+    deriv: Vec<Deriv>,
+    press: Vec<f32>,
+    packed: Vec<Packed>,
+    walls: Vec<u32>,
+    /// Indices of the body particles (a subset of `walls`), in the current order.
+    body_idx: Vec<u32>,
+    bodies: BodyParticles,
+    wall_buf: Vec<[f32; 4]>,
+    /// No-slip mDBC: the wall velocity the viscous term sees (English et al. 2022 apply the
+    /// mirrored velocity to viscosity only; continuity keeps the wall's own velocity).
+    visc_vel: Vec<[f32; 3]>,
+    /// True while the particle order matches the positions (no move since the last sort).
+    sorted: bool,
+}
+
+impl Cpu {
+    pub fn new(model: &Model) -> Self {
+        Self {
+            grid: Grid::new(model),
+            ..Default::default()
+        }
+    }
+
+    /// The cell grid of the last sort (matches the particle order while `sorted`).
+    pub fn grid(&self) -> &Grid {
+        &self.grid
+    }
+
+    fn refresh_walls(
+        &mut self,
+        model: &Model,
+        stage: Stage,
+        ghost: &[[f32; 3]],
+        p: &mut Particles,
+    ) {
+        if let WallTreatment::Mdbc { no_slip, corrector } = model.walls {
+            if stage == Stage::Corrector && !corrector {
+                return;
+            }
+            mdbc::refresh_walls(
+                model,
+                ghost,
+                &self.grid,
+                p,
+                &self.walls,
+                &mut self.wall_buf,
+                &mut self.visc_vel,
+                no_slip,
+            );
+        }
+    }
+}
+
+impl Compute for Cpu {
+    fn describe(&self) -> String {
+        format!("cpu (rayon, {} threads)", rayon::current_num_threads())
+    }
+
+    fn sort(&mut self, _model: &Model, state: &mut State) -> usize {
+        if self.sorted {
+            return 0;
+        }
+        let dropped = self.grid.sort(&mut state.particles);
+        if dropped > 0 {
+            state.removed_out_of_domain += dropped as u64;
+            state.first_removal_time.get_or_insert(state.time);
+        }
+        self.walls.clear();
+        let p = &state.particles;
+        self.walls
+            .extend((0..p.len() as u32).filter(|&i| p.kind[i as usize].is_boundary()));
+        self.body_idx.clear();
+        self.body_idx.extend(
+            self.walls
+                .iter()
+                .copied()
+                .filter(|&i| p.kind[i as usize] == Kind::Body),
+        );
+        self.sorted = true;
+        dropped
+    }
+
+    fn begin_step(&mut self, p: &Particles) {
+        self.pos_pre.clone_from(&p.pos);
+        self.vel_pre.clone_from(&p.vel);
+        self.rho_pre.clone_from(&p.rho);
+        self.sorted = false;
+    }
+
+    fn forces(
+        &mut self,
+        model: &Model,
+        stage: Stage,
+        ghosts: &[[f32; 3]],
+        p: &mut Particles,
+    ) -> Forces {
+        self.refresh_walls(model, stage, ghosts, p);
+        equation_of_state(model, p, &mut self.press);
+        pack(model, p, &self.press, &mut self.packed);
+        interact(
+            model,
+            &self.grid,
+            &self.packed,
+            &self.visc_vel,
+            &mut self.deriv,
+        );
+        let (dt, pairs) = dt_estimate(model, p, &self.deriv);
+        Forces { dt, pairs }
+    }
+
+    fn predict(&mut self, model: &Model, dt: f64, p: &mut Particles) {
+        integrate::predict(model, dt, &self.deriv, p);
+    }
+
+    fn correct(&mut self, model: &Model, dt: f64, p: &mut Particles) {
+        let start = integrate::Start {
+            pos: &self.pos_pre,
+            vel: &self.vel_pre,
+            rho: &self.rho_pre,
+        };
+        integrate::correct(model, dt, &self.deriv, start, p);
+    }
+
+    fn bodies(&mut self, p: &Particles) -> &mut BodyParticles {
+        if !self.sorted && self.body_idx.is_empty() {
+            // Before the first sort (placing the bodies at the start of a run).
+            self.body_idx
+                .extend((0..p.len() as u32).filter(|&i| p.kind[i as usize] == Kind::Body));
+        }
+        let b = &mut self.bodies;
+        let idx = &self.body_idx;
+        b.index.clone_from(idx);
+        b.id.clear();
+        b.id.extend(idx.iter().map(|&i| p.id[i as usize]));
+        b.pos.clear();
+        b.pos.extend(idx.iter().map(|&i| p.pos[i as usize]));
+        b.vel.clear();
+        b.vel.extend(idx.iter().map(|&i| p.vel[i as usize]));
+        b.ace.clear();
+        let d = &self.deriv;
+        b.ace.extend(
+            idx.iter()
+                .map(|&i| d.get(i as usize).map_or([0.0; 3], |d| d.ace)),
+        );
+        b
+    }
+
+    fn place_bodies(&mut self, p: &mut Particles) {
+        let b = &self.bodies;
+        for (k, &i) in b.index.iter().enumerate() {
+            p.pos[i as usize] = b.pos[k];
+            p.vel[i as usize] = b.vel[k];
+        }
+    }
+
+    fn damp(&mut self, model: &Model, dt: f64, p: &mut Particles) {
+        crate::damping::apply(&model.damping, dt, p);
+    }
+
+    fn restore(&mut self, p: &mut Particles) {
+        p.pos.clone_from(&self.pos_pre);
+        p.vel.clone_from(&self.vel_pre);
+        p.rho.clone_from(&self.rho_pre);
+        self.sorted = true;
+    }
+
+    fn fastest(&self, p: &Particles) -> usize {
+        let mut best = (0usize, -1.0f32);
+        for (i, (d, &k)) in self.deriv.iter().zip(&p.kind).enumerate() {
+            let a2 = d.ace[0] * d.ace[0] + d.ace[1] * d.ace[1] + d.ace[2] * d.ace[2];
+            if k == Kind::Fluid && (a2 > best.1 || a2.is_nan()) {
+                best = (i, if a2.is_nan() { f32::INFINITY } else { a2 });
+            }
+        }
+        best.0
+    }
+
+    fn open_update(&mut self, open: &OpenBoundaries, model: &Model, state: &mut State, dt: f64) {
+        open.after_step(model, state, &self.grid, dt);
+    }
+
+    fn read_back(&mut self, _state: &mut State) {}
+
+    fn view(&mut self, model: &Model, state: &mut State) -> &Grid {
+        self.sort(model, state);
+        &self.grid
+    }
+
+    fn bytes_per_particle(&self, n: usize) -> f64 {
+        let per = 24 + 12 + 4 + 1 + 4 // state arrays
+            + 24 + 12 + 4 // predictor copies
+            + std::mem::size_of::<Deriv>() + 4 // derivatives, pressure
+            + std::mem::size_of::<Packed>() // packed neighbour data
+            + 4 + 4; // cell index, permutation
+        let fixed = self.grid.start.len() * 4;
+        per as f64 + fixed as f64 / n.max(1) as f64
+    }
+}
+
+/// Pressure of every particle.
+fn equation_of_state(model: &Model, p: &Particles, press: &mut Vec<f32>) {
+    let eos = model.eos;
+    press.resize(p.len(), 0.0);
+    press
+        .par_iter_mut()
+        .zip(p.rho.par_iter())
+        .with_min_len(4096)
+        .for_each(|(pr, &r)| *pr = eos.pressure_f32(r));
+}
+
+/// dt = CFL · min(√(h/|a|max), h/(max(c0, 10 |v|max) + max μ)) over fluid particles
+/// (PHYSICS.md; the 10 |v|max floor is DualSPHysics's `DtVariable`, which keeps dt honest
+/// when the flow outruns a low speed of sound).
+fn dt_estimate(model: &Model, p: &Particles, d: &[Deriv]) -> (f64, u64) {
+    let (amax2, v2max, visc, pairs) = d
+        .par_iter()
+        .zip(p.kind.par_iter().zip(p.vel.par_iter()))
+        .with_min_len(4096)
+        .map(|(d, (&k, v))| {
+            if k == Kind::Fluid {
+                let a2 = d.ace[0] * d.ace[0] + d.ace[1] * d.ace[1] + d.ace[2] * d.ace[2];
+                let v2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+                (a2, v2, d.visc, d.pairs as u64)
+            } else {
+                (0.0, 0.0, d.visc, d.pairs as u64)
+            }
+        })
+        .reduce(
+            || (0.0f32, 0.0f32, 0.0f32, 0u64),
+            |a, b| (a.0.max(b.0), a.1.max(b.1), a.2.max(b.2), a.3 + b.3),
+        );
+    let h = model.h;
+    let dt_f = if amax2 > 0.0 {
+        (h / (amax2 as f64).sqrt()).sqrt()
+    } else {
+        f64::INFINITY
+    };
+    let cs = model.c0().max(10.0 * (v2max as f64).sqrt());
+    let dt_cv = h / (cs + visc as f64);
+    (model.cfl * dt_f.min(dt_cv), pairs)
+}

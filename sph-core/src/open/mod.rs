@@ -1,0 +1,158 @@
+//! Open boundaries (PHYSICS.md "Open boundaries"; Tafuni et al. 2018, Verbrugge et al. 2019):
+//! inlet and outlet planes with buffer layers that impose velocity, level and density on the
+//! fluid next to them, turn buffer into fluid and fluid into buffer as the flow crosses the
+//! plane, and count every particle created or removed.
+//!
+//! The buffer of a zone is a lattice of rows (one per lateral and vertical lattice position)
+//! that slides along the normal: a row's only state is its phase s ∈ [0, dp), advanced each
+//! step by the normal velocity at the plane; its points lie at s − (k + 1) dp, k < layers, from
+//! the plane. A point pushed past the plane becomes fluid, which is the new buffer particle
+//! "one buffer width upstream" appearing at the far end; a point pushed out of the far end is
+//! dropped while fluid that crossed the plane outwards is removed. Because the lattice is
+//! regenerated each step, buffer particles carry no state of their own: a checkpoint needs
+//! only the phases (`OpenState`). A scene without zones never calls into this module.
+
+mod balance;
+mod density;
+mod radiating;
+mod update;
+mod zone;
+
+pub use balance::{MassBalance, OpenState};
+pub use zone::{DensityRule, LevelControl, LevelRule, VelocityRule, Zone};
+
+use crate::grid::Grid;
+use crate::model::Model;
+use crate::particles::Kind;
+use crate::state::State;
+
+/// The imposed flow of a zone, in the model's coordinates (absolute z, not relative to a
+/// still-water level): the scenarios crate adapts its wave models to it.
+pub trait Inflow: Send + Sync {
+    /// Height z (m) of the imposed free surface above (x, y) at time t.
+    fn elevation(&self, t: f64, x: f64, y: f64) -> f64;
+    /// Imposed velocity (m/s) at (x, y, z) and time t.
+    fn velocity(&self, t: f64, x: f64, y: f64, z: f64) -> [f64; 3];
+    /// True when elevation and velocity are the same, bit for bit, at every value of
+    /// coordinate `axis` (0 = x, 1 = y): the buffer update then evaluates the rows of one
+    /// lateral position and copies them to the others (a 3-D flume's periodic width holds
+    /// many). False unless an implementation knows.
+    fn uniform_along(&self, _axis: usize) -> bool {
+        false
+    }
+}
+
+/// ½(1 − cos πt/T_ramp) for t < T_ramp: no jump at the start, which would send a shock
+/// (and a spurious long wave) down the flume.
+pub fn ramp_factor(ramp: f64, t: f64) -> f64 {
+    if ramp <= 0.0 || t >= ramp {
+        1.0
+    } else if t <= 0.0 {
+        0.0
+    } else {
+        0.5 * (1.0 - (std::f64::consts::PI * t / ramp).cos())
+    }
+}
+
+/// Still water: a level and zero velocity (a closed flume end that lets mass through).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Still {
+    pub level: f64,
+}
+
+impl Inflow for Still {
+    fn elevation(&self, _t: f64, _x: f64, _y: f64) -> f64 {
+        self.level
+    }
+    fn velocity(&self, _t: f64, _x: f64, _y: f64, _z: f64) -> [f64; 3] {
+        [0.0; 3]
+    }
+    fn uniform_along(&self, _axis: usize) -> bool {
+        true
+    }
+}
+
+/// The zones of a run with their precomputed lattice rows.
+#[derive(Debug)]
+pub struct OpenBoundaries {
+    pub zones: Vec<Zone>,
+    /// Per zone: (lateral coordinate, z) of each row.
+    rows: Vec<Vec<[f64; 2]>>,
+    /// Per zone: the first buffer id offset (from `OpenState::buffer_base`).
+    id_offset: Vec<u32>,
+}
+
+impl OpenBoundaries {
+    /// Checks the zones against the model: each buffer must lie inside the domain (or the
+    /// domain would drop it), on an axis the model has.
+    pub fn new(model: &Model, zones: Vec<Zone>) -> Result<Self, String> {
+        let dim3 = model.dim.n() == 3;
+        let mut rows = vec![];
+        let mut id_offset = vec![];
+        let mut next = 0u32;
+        for (i, z) in zones.iter().enumerate() {
+            z.check(model)
+                .map_err(|e| format!("open boundary {i}: {e}"))?;
+            let r = z.rows(dim3, model.dp);
+            id_offset.push(next);
+            next += r.len() as u32 * z.layers;
+            rows.push(r);
+        }
+        Ok(Self {
+            zones,
+            rows,
+            id_offset,
+        })
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.zones.is_empty()
+    }
+
+    /// Total buffer lattice points (active or not).
+    pub fn lattice_points(&self) -> u32 {
+        self.rows
+            .iter()
+            .zip(&self.zones)
+            .map(|(r, z)| r.len() as u32 * z.layers)
+            .sum()
+    }
+
+    /// Sets up a fresh run: row phases on the fluid lattice (first point dp/2 outside the
+    /// plane), ids above every existing one, and the initial buffer particles with
+    /// hydrostatic density (no sorted grid exists yet). Fluid already inside a zone is removed
+    /// before counting, so the balance starts clean.
+    pub fn init(&self, model: &Model, state: &mut State) {
+        let dp = model.dp;
+        let max_id = state
+            .particles
+            .id
+            .iter()
+            .copied()
+            .max()
+            .map_or(0, |m| m + 1);
+        let o = &mut state.open;
+        o.phase = self.rows.iter().map(|r| vec![0.5 * dp; r.len()]).collect();
+        o.buffer_base = max_id;
+        o.next_id = max_id + self.lattice_points();
+        update::remove_crossed(self, model, &mut state.particles);
+        state.open.balance = MassBalance {
+            initial: state.particles.count(Kind::Fluid) as u64,
+            created: 0,
+            removed: 0,
+        };
+        state.open.per_zone = vec![[0; 2]; self.zones.len()];
+        state.open.deficit = vec![0.0; self.zones.len()];
+        update::regenerate(self, model, state, None, 0.0);
+    }
+
+    /// The buffer update after a step of length dt: advance the rows, convert, remove, and
+    /// regenerate the buffer particles at the new time. The grid must still be the one of
+    /// the step (same particle order), as `step` leaves it.
+    pub fn after_step(&self, model: &Model, state: &mut State, grid: &Grid, dt: f64) {
+        update::regenerate(self, model, state, Some(grid), dt);
+    }
+}
+
+#[cfg(test)]
+pub(crate) mod tests;
