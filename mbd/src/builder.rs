@@ -76,7 +76,12 @@ impl GraphBuilder {
     }
 
     /// Installs an element; its errors name it.
-    pub fn add(&mut self, mut element: impl Element + 'static) -> Result<ElementId, MbdError> {
+    pub fn add(&mut self, element: impl Element + 'static) -> Result<ElementId, MbdError> {
+        self.add_boxed(Box::new(element))
+    }
+
+    /// [`GraphBuilder::add`] for an element already boxed (one chosen at run time).
+    pub fn add_boxed(&mut self, mut element: Box<dyn Element>) -> Result<ElementId, MbdError> {
         let name = element.name().to_owned();
         if self.core.element_names.contains(&name) {
             return Err(MbdError::DuplicateName(name));
@@ -93,7 +98,7 @@ impl GraphBuilder {
             self.core.frequencies.retain(|(by, _)| *by != id);
             return Err(e);
         }
-        self.elements.push(Box::new(element));
+        self.elements.push(element);
         Ok(id)
     }
 

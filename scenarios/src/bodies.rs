@@ -1,14 +1,12 @@
 //! Scene bodies → an `mbd` body graph and the `coupling` that joins it to the fluid.
 
 use crate::build::Built;
-use crate::scene::{Body, BodyMass, Joint, Wall};
+use crate::joints::JointSite;
+use crate::scene::{Body, BodyMass, Wall};
 use crate::validate::SceneError;
 use coupling::{Attachment, Coupler, CouplingConfig};
 use mbd::math::DVec3;
-use mbd::{
-    BodyGraph, BodySpec, Fixed, Free, GraphConfig, Hinge, Inertia, MassProps, Mooring, Prescribed,
-    Sinusoid, SpringModel,
-};
+use mbd::{BodyGraph, BodySpec, GraphConfig, Inertia, MassProps, Mooring};
 use std::f64::consts::PI;
 
 fn v3(a: [f64; 3]) -> DVec3 {
@@ -93,52 +91,14 @@ pub fn coupler(built: &Built) -> Result<Option<Coupler>, SceneError> {
         let id = g
             .add_body(BodySpec::new(b.name.clone(), mass))
             .map_err(|e| err(i, e))?;
-        let joint = format!("{}.joint", b.name);
-        let added = match &b.joint {
-            Joint::Fixed => g.add(Fixed::new(joint, id)),
-            Joint::Free { velocity } => {
-                g.add(Free::new(joint, id).with_velocity(v3(*velocity), DVec3::ZERO))
-            }
-            Joint::Hinge {
-                point,
-                axis,
-                stiffness,
-                frequency,
-                damping,
-                initial_angle,
-            } => {
-                let axis = v3(*axis).normalize();
-                let k = match (stiffness, frequency) {
-                    (Some(k), _) => *k,
-                    (None, Some(f)) => mbd::frequency::stiffness_for_frequency(
-                        *f,
-                        mass.inertia_about(v3(*point), axis),
-                    ),
-                    (None, None) => 0.0,
-                };
-                // The explicit spring keeps an undamped hinge's energy (the motor spring of
-                // rapier damps it numerically); the coupling's dt limit keeps it stable.
-                g.add(
-                    Hinge::new(joint, id, v3(*point), axis)
-                        .spring(k, *damping)
-                        .model(SpringModel::Explicit)
-                        .initial(*initial_angle, 0.0),
-                )
-            }
-            Joint::Prescribed {
-                direction,
-                amplitude,
-                period,
-                phase,
-                ramp,
-            } => {
-                let motion =
-                    Sinusoid::translation(v3(*direction), *amplitude, 1.0 / period, *phase)
-                        .with_ramp(*ramp);
-                g.add(Prescribed::new(joint, id, motion))
-            }
+        let site = JointSite {
+            name: format!("{}.joint", b.name),
+            body: id,
+            mass: &mass,
+            field: format!("bodies[{i}].joint"),
         };
-        added.map_err(|e| err(i, e))?;
+        let element = b.joint.element(&site, &built.joints)?;
+        g.add_boxed(element).map_err(|e| err(i, e))?;
         for (j, m) in b.moorings.iter().enumerate() {
             let line = Mooring::new(
                 format!("{}.mooring{j}", b.name),

@@ -16,6 +16,8 @@ pub struct Built {
     pub bodies: Vec<Vec<coupling::BodyParticle>>,
     /// The inlet and outlet, when the scene has any (already initialised in `state`).
     pub open: Option<sph_core::OpenBoundaries>,
+    /// The custom joint types the scene's bodies may name (none unless the program adds them).
+    pub joints: crate::joints::JointTypes,
 }
 
 impl Built {
@@ -226,6 +228,7 @@ pub fn build(scene: &Scene, dp: Option<f64>) -> Result<Built, crate::validate::S
         scene,
         model,
         state,
+        joints: Default::default(),
     })
 }
 

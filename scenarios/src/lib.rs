@@ -17,6 +17,7 @@ pub mod checkpoint;
 pub mod gauges;
 pub mod geometry;
 pub mod inflow;
+pub mod joints;
 pub mod observe;
 pub mod outputs;
 pub mod profiles;

@@ -1,6 +1,7 @@
 //! The scene file (JSON, SI units), format version 1. `docs/scene-format.md` documents every
 //! field; unknown keys are refused with their path.
 
+pub use crate::joints::Joint;
 use serde::{Deserialize, Serialize};
 
 pub const FORMAT: u32 = 1;
@@ -359,46 +360,6 @@ pub enum BodyMass {
         mass: f64,
         com: [f64; 3],
         inertia: [f64; 3],
-    },
-}
-
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, rename_all = "snake_case")]
-pub enum Joint {
-    /// Held still; the fluid load on it is still measured (a fixed cylinder).
-    #[default]
-    Fixed,
-    /// Free in all six degrees of freedom (a floating body).
-    Free {
-        #[serde(default)]
-        velocity: [f64; 3],
-    },
-    /// A revolute joint to the ground through `point` along `axis`, with a torsional spring:
-    /// `stiffness` (N·m/rad) or `frequency` (Hz, k = (2πf)² I about the axis, the paper's rule);
-    /// `damping` (N·m·s/rad); the body starts turned by `initial_angle` (rad).
-    Hinge {
-        point: [f64; 3],
-        axis: [f64; 3],
-        #[serde(default)]
-        stiffness: Option<f64>,
-        #[serde(default)]
-        frequency: Option<f64>,
-        #[serde(default)]
-        damping: f64,
-        #[serde(default)]
-        initial_angle: f64,
-    },
-    /// Moves as prescribed: a sinusoidal translation (a piston wavemaker) with a start-up ramp.
-    Prescribed {
-        direction: [f64; 3],
-        /// Stroke amplitude (m): the paddle moves ± this.
-        amplitude: f64,
-        period: f64,
-        #[serde(default)]
-        phase: f64,
-        /// Seconds over which the amplitude grows from zero.
-        #[serde(default)]
-        ramp: f64,
     },
 }
 

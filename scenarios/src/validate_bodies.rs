@@ -3,17 +3,6 @@
 use crate::scene::{BodyMass, Joint, Scene, Wall};
 use crate::validate::{finite3, range, wall, SceneError};
 
-fn unit_axis(field: &str, v: [f64; 3]) -> Result<(), SceneError> {
-    finite3(field, v)?;
-    let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
-    range(
-        field,
-        n,
-        n > 1e-9,
-        "a non-zero direction vector (it is normalised)",
-    )
-}
-
 /// At most this many bands: each is a column of the body's band file.
 const MAX_BANDS: usize = 10_000;
 
@@ -91,7 +80,7 @@ pub(crate) fn bodies(s: &Scene) -> Result<(), SceneError> {
                 }
             }
         }
-        joint(&at, &b.joint)?;
+        b.joint.validate(&at)?;
         load_bands(&at, &b.load_bands)?;
         for (j, m) in b.moorings.iter().enumerate() {
             let f = format!("{at}.moorings[{j}]");
@@ -147,88 +136,6 @@ pub(crate) fn bodies(s: &Scene) -> Result<(), SceneError> {
         range("coupling.energy_tolerance", t, t > 0.0, "> 0 J")?;
     }
     Ok(())
-}
-
-fn joint(at: &str, j: &Joint) -> Result<(), SceneError> {
-    match j {
-        Joint::Fixed => Ok(()),
-        Joint::Free { velocity } => finite3(&format!("{at}.joint.free.velocity"), *velocity),
-        Joint::Hinge {
-            point,
-            axis,
-            stiffness,
-            frequency,
-            damping,
-            initial_angle,
-        } => {
-            let f = format!("{at}.joint.hinge");
-            finite3(&format!("{f}.point"), *point)?;
-            unit_axis(&format!("{f}.axis"), *axis)?;
-            match (stiffness, frequency) {
-                (Some(_), Some(_)) => {
-                    return Err(SceneError::Range {
-                        field: format!("{f}.frequency"),
-                        value: "given with stiffness".into(),
-                        allowed: "either stiffness (N·m/rad) or frequency (Hz), not both".into(),
-                    })
-                }
-                (Some(k), None) => range(
-                    format!("{f}.stiffness"),
-                    *k,
-                    *k >= 0.0 && k.is_finite(),
-                    "≥ 0 N·m/rad",
-                )?,
-                (None, Some(hz)) => range(
-                    format!("{f}.frequency"),
-                    *hz,
-                    *hz > 0.0 && *hz <= 1000.0,
-                    "0 < frequency ≤ 1000 Hz",
-                )?,
-                (None, None) => {}
-            }
-            range(
-                format!("{f}.damping"),
-                *damping,
-                *damping >= 0.0,
-                "≥ 0 N·m·s/rad",
-            )?;
-            range(
-                format!("{f}.initial_angle"),
-                *initial_angle,
-                initial_angle.abs() < 1.5,
-                "|initial_angle| < 1.5 rad",
-            )
-        }
-        Joint::Prescribed {
-            direction,
-            amplitude,
-            period,
-            phase,
-            ramp,
-        } => {
-            let f = format!("{at}.joint.prescribed");
-            unit_axis(&format!("{f}.direction"), *direction)?;
-            range(
-                format!("{f}.amplitude"),
-                *amplitude,
-                amplitude.is_finite() && *amplitude >= 0.0,
-                "≥ 0 m",
-            )?;
-            range(
-                format!("{f}.period"),
-                *period,
-                *period > 0.0 && period.is_finite(),
-                "> 0 s",
-            )?;
-            range(
-                format!("{f}.phase"),
-                *phase,
-                phase.is_finite(),
-                "a finite angle (rad)",
-            )?;
-            range(format!("{f}.ramp"), *ramp, *ramp >= 0.0, "≥ 0 s")
-        }
-    }
 }
 
 #[cfg(test)]
