@@ -82,38 +82,7 @@ impl Coupler {
         model: &Model,
         config: CouplingConfig,
     ) -> Result<Self, CouplingError> {
-        for a in &attachments {
-            let name = graph.body_name(a.body).to_string();
-            if a.particles.is_empty() {
-                return Err(CouplingError::Body {
-                    body: name,
-                    what: "has no particles at this dp".into(),
-                });
-            }
-            if let Some(p) = a
-                .particles
-                .iter()
-                .find(|p| p.id as usize >= model.ghost.len())
-            {
-                return Err(CouplingError::Body {
-                    body: name,
-                    what: format!("particle id {} is not a boundary particle", p.id),
-                });
-            }
-            let e = &a.bands;
-            if e.len() == 1
-                || e.iter().any(|z| !z.is_finite())
-                || e.windows(2).any(|w| w[0] >= w[1])
-            {
-                return Err(CouplingError::Body {
-                    body: name,
-                    what: format!(
-                        "load band edges {e:?}: need none, or at least two, finite and strictly \
-                         increasing"
-                    ),
-                });
-            }
-        }
+        check_attachments(&graph, &attachments, model)?;
         let band_edges: Vec<Vec<f64>> = attachments.iter().map(|a| a.bands.clone()).collect();
         let bands: Vec<Vec<DVec3>> = band_edges
             .iter()
@@ -333,6 +302,44 @@ impl Coupler {
             )
         })
     }
+}
+
+/// Each body has particles, all of them boundary particles, and band edges that make bands.
+fn check_attachments(
+    graph: &BodyGraph,
+    attachments: &[Attachment],
+    model: &Model,
+) -> Result<(), CouplingError> {
+    for a in attachments {
+        let name = graph.body_name(a.body).to_string();
+        if a.particles.is_empty() {
+            return Err(CouplingError::Body {
+                body: name,
+                what: "has no particles at this dp".into(),
+            });
+        }
+        if let Some(p) = a
+            .particles
+            .iter()
+            .find(|p| p.id as usize >= model.ghost.len())
+        {
+            return Err(CouplingError::Body {
+                body: name,
+                what: format!("particle id {} is not a boundary particle", p.id),
+            });
+        }
+        let e = &a.bands;
+        if e.len() == 1 || e.iter().any(|z| !z.is_finite()) || e.windows(2).any(|w| w[0] >= w[1]) {
+            return Err(CouplingError::Body {
+                body: name,
+                what: format!(
+                    "load band edges {e:?}: need none, or at least two, finite and strictly \
+                     increasing"
+                ),
+            });
+        }
+    }
+    Ok(())
 }
 
 impl BodyMotion for Coupler {

@@ -65,31 +65,51 @@ impl Core {
         let h = end - start;
         self.scratch.copy_from_slice(&self.pending);
         self.kinematic.fill(None);
-        {
-            let view = GraphView {
-                bodies: &self.bodies,
-                world: &self.world,
-                applied: &self.applied,
-                last: &self.last,
-                gravity: self.config.gravity,
-                time: start,
-                substep_dt: self.last_h,
-            };
-            let mut ctx = BeforeStep {
-                view,
-                dt: h,
-                loads: &mut self.scratch,
-                kinematic: &mut self.kinematic,
-            };
-            for e in elements {
-                e.before_step(&mut ctx);
-            }
-        }
+        self.run_before_step(elements, start, h);
         if let Some(i) = self.scratch.iter().position(|w| !w.is_finite()) {
             return Err(MbdError::NonFiniteLoad {
                 body: self.bodies[i].name.clone(),
             });
         }
+        self.apply_loads();
+        self.step_world(h);
+        self.time = end;
+        self.last_h = h;
+        self.check_quarantine(end)?;
+        self.kinematic.fill(None);
+        self.run_after_step(elements, end, h);
+        self.apply_after_step_velocities();
+        Ok(())
+    }
+
+    /// The elements' laws at the substep's start: their loads into `scratch`, kinematic
+    /// velocities into `kinematic`.
+    #[inline]
+    fn run_before_step(&mut self, elements: &[Box<dyn Element>], start: f64, h: f64) {
+        let view = GraphView {
+            bodies: &self.bodies,
+            world: &self.world,
+            applied: &self.applied,
+            last: &self.last,
+            gravity: self.config.gravity,
+            time: start,
+            substep_dt: self.last_h,
+        };
+        let mut ctx = BeforeStep {
+            view,
+            dt: h,
+            loads: &mut self.scratch,
+            kinematic: &mut self.kinematic,
+        };
+        for e in elements {
+            e.before_step(&mut ctx);
+        }
+    }
+
+    /// Hands the substep's loads (dynamic bodies) or velocities (kinematic ones) to rapier,
+    /// recording each body's start and adding its load to the step's sum.
+    #[inline]
+    fn apply_loads(&mut self) {
         for (i, b) in self.bodies.iter().enumerate() {
             let rb = &mut self.world.bodies[b.handle];
             self.last[i] = SubstepStart::of(rb, self.scratch[i]);
@@ -106,6 +126,11 @@ impl Core {
             }
             self.sum[i] += self.scratch[i];
         }
+    }
+
+    /// One rapier pipeline step of `h`, one solver iteration (the graph substeps itself).
+    #[inline]
+    fn step_world(&mut self, h: f64) {
         self.params.dt = h;
         self.params.num_solver_iterations = 1;
         let w = &mut self.world;
@@ -124,8 +149,11 @@ impl Core {
             &(),
             &(),
         );
-        self.time = end;
-        self.last_h = h;
+    }
+
+    /// Fails with the bodies rapier quarantined (non-finite state) during the step to `end`.
+    #[inline]
+    fn check_quarantine(&self, end: f64) -> Result<(), MbdError> {
         let quarantined = self.pipeline.quarantine().bodies();
         if !quarantined.is_empty() {
             let bodies = self
@@ -136,25 +164,34 @@ impl Core {
                 .collect();
             return Err(MbdError::Diverged { time: end, bodies });
         }
-        self.kinematic.fill(None);
-        {
-            let view = GraphView {
-                bodies: &self.bodies,
-                world: &self.world,
-                applied: &self.applied,
-                last: &self.last,
-                gravity: self.config.gravity,
-                time: end,
-                substep_dt: h,
-            };
-            let mut ctx = AfterStep {
-                view,
-                kinematic: &mut self.kinematic,
-            };
-            for e in elements {
-                e.after_step(&mut ctx);
-            }
+        Ok(())
+    }
+
+    /// The elements' updates after the substep ending at `end`; kinematic velocities they set
+    /// go into `kinematic`.
+    #[inline]
+    fn run_after_step(&mut self, elements: &[Box<dyn Element>], end: f64, h: f64) {
+        let view = GraphView {
+            bodies: &self.bodies,
+            world: &self.world,
+            applied: &self.applied,
+            last: &self.last,
+            gravity: self.config.gravity,
+            time: end,
+            substep_dt: h,
+        };
+        let mut ctx = AfterStep {
+            view,
+            kinematic: &mut self.kinematic,
+        };
+        for e in elements {
+            e.after_step(&mut ctx);
         }
+    }
+
+    /// Sets on kinematic bodies the velocities the elements gave after the substep.
+    #[inline]
+    fn apply_after_step_velocities(&mut self) {
         for (i, b) in self.bodies.iter().enumerate() {
             if let Some((v, w)) = self.kinematic[i] {
                 let rb = &mut self.world.bodies[b.handle];
@@ -164,6 +201,5 @@ impl Core {
                 }
             }
         }
-        Ok(())
     }
 }

@@ -2,6 +2,7 @@
 
 use crate::geometry::{self, Generated};
 use crate::scene::{DiffusionKind, EosKind, Scene, Slip, WallKind};
+use crate::validate::SceneError;
 use sph_core::model::GuardLimits;
 use sph_core::{Aabb, Diffusion, Dim, Eos, Kind, Model, Particles, State, WallTreatment, Wendland};
 
@@ -34,29 +35,60 @@ impl Built {
 }
 
 /// Resolves the scene at `dp` (the scene's own when None).
-pub fn build(scene: &Scene, dp: Option<f64>) -> Result<Built, crate::validate::SceneError> {
+pub fn build(scene: &Scene, dp: Option<f64>) -> Result<Built, SceneError> {
     let mut scene = scene.clone();
     if let Some(dp) = dp {
         scene.dp = dp;
         crate::validate::validate(&scene)?;
     }
     let dp = scene.dp;
-    let dim = if scene.dim == 2 { Dim::Two } else { Dim::Three };
-    let ph = &scene.physics;
     let g = geometry::generate(&scene, dp);
     if g.fluid.is_empty() {
-        return Err(crate::validate::SceneError::Range {
+        return Err(SceneError::Range {
             field: "fluid".into(),
             value: format!("{} blocks", scene.fluid.len()),
             allowed: "blocks that hold at least one particle at this dp".into(),
         });
     }
+    let model = model(&scene, &g);
+    check_periodic(&model)?;
+    if scene.physics.walls == WallKind::Mdbc {
+        crate::wall_support::check(&scene, &g, dp, model.h)?;
+    }
+    let (p, bodies) = particles(&scene, &g, &model)?;
+    let mut state = State {
+        time: 0.0,
+        step: 0,
+        dt_next: model.dt_initial(),
+        particles: p,
+        removed_out_of_domain: 0,
+        first_removal_time: None,
+        open: Default::default(),
+    };
+    let open = open_boundaries(&scene, &model, &mut state)?;
+    Ok(Built {
+        open,
+        n_fluid: g.fluid.len(),
+        n_wall: g.walls.len(),
+        bodies,
+        scene,
+        model,
+        state,
+        joints: Default::default(),
+    })
+}
+
+/// The model of a scene at its dp: smoothing length, speed of sound, the equation of state,
+/// the wall treatment, the domain and the guard's limits.
+fn model(scene: &Scene, g: &Generated) -> Model {
+    let dp = scene.dp;
+    let dim = if scene.dim == 2 { Dim::Two } else { Dim::Three };
+    let ph = &scene.physics;
     let h = match ph.h_over_dp {
         Some(r) => r * dp,
         None => ph.coefh * (dim.n() as f64).sqrt() * dp,
     };
-    let gabs = ph.g_abs();
-    let c0 = ph.sound_speed(Built::fluid_height(&g, dp));
+    let c0 = ph.sound_speed(Built::fluid_height(g, dp));
     let eos = match ph.eos {
         EosKind::Linear => Eos::Linear { rho0: ph.rho0, c0 },
         EosKind::Tait => Eos::Tait {
@@ -83,7 +115,7 @@ pub fn build(scene: &Scene, dp: Option<f64>) -> Result<Built, crate::validate::S
             min: d.min,
             max: d.max,
         },
-        None => crate::inflow::grow_domain(&scene, default_domain(&g, h, dim), dp, h),
+        None => crate::inflow::grow_domain(scene, default_domain(g, h, dim), dp, h),
     };
     let periodic = scene
         .domain
@@ -127,6 +159,13 @@ pub fn build(scene: &Scene, dp: Option<f64>) -> Result<Built, crate::validate::S
             .collect(),
     };
     model.guard.dt_min = ph.dt_min_ratio * model.dt_initial();
+    model
+}
+
+/// A periodic axis must close the particle lattice across its seam and hold two kernel
+/// supports.
+fn check_periodic(model: &Model) -> Result<(), SceneError> {
+    let (domain, periodic, dp, h) = (model.domain, model.periodic, model.dp, model.h);
     for k in 0..2 {
         if periodic[k] {
             let ext = domain.max[k] - domain.min[k];
@@ -135,7 +174,7 @@ pub fn build(scene: &Scene, dp: Option<f64>) -> Result<Built, crate::validate::S
             let layers = ext / dp;
             if (layers - layers.round()).abs() > 1e-4 * layers.max(1.0) {
                 let n = layers.floor().max(1.0);
-                return Err(crate::validate::SceneError::Range {
+                return Err(SceneError::Range {
                     field: "dp".into(),
                     value: format!("{dp}"),
                     allowed: format!(
@@ -151,7 +190,7 @@ pub fn build(scene: &Scene, dp: Option<f64>) -> Result<Built, crate::validate::S
             // Two kernel supports: then at most one periodic image of a neighbour lies
             // within reach, which the neighbour search relies on.
             if ext < 2.0 * 2.0 * h {
-                return Err(crate::validate::SceneError::Range {
+                return Err(SceneError::Range {
                     field: format!("domain.max[{k}]"),
                     value: format!("{}", domain.max[k]),
                     allowed: format!("a periodic length of at least 4h = {:.4} m", 4.0 * h),
@@ -159,9 +198,18 @@ pub fn build(scene: &Scene, dp: Option<f64>) -> Result<Built, crate::validate::S
             }
         }
     }
-    if ph.walls == WallKind::Mdbc {
-        crate::wall_support::check(&scene, &g, dp, h)?;
-    }
+    Ok(())
+}
+
+/// The wall, body and fluid particles (ids in that order), and each body's particles with
+/// their reference positions.
+#[allow(clippy::type_complexity)]
+fn particles(
+    scene: &Scene,
+    g: &Generated,
+    model: &Model,
+) -> Result<(Particles, Vec<Vec<coupling::BodyParticle>>), SceneError> {
+    let (ph, dp, eos, gabs) = (&scene.physics, scene.dp, model.eos, scene.physics.g_abs());
     let mut p = Particles::default();
     for (i, w) in g.walls.iter().enumerate() {
         p.push(w.pos, [0.0; 3], ph.rho0 as f32, Kind::Wall, i as u32);
@@ -170,7 +218,7 @@ pub fn build(scene: &Scene, dp: Option<f64>) -> Result<Built, crate::validate::S
     let mut next_id = g.walls.len() as u32;
     for (b, parts) in g.bodies.iter().enumerate() {
         if parts.is_empty() {
-            return Err(crate::validate::SceneError::Range {
+            return Err(SceneError::Range {
                 field: format!("bodies[{b}].shape"),
                 value: "no particles".into(),
                 allowed: format!("a shape that holds at least one particle at dp = {dp}"),
@@ -196,40 +244,30 @@ pub fn build(scene: &Scene, dp: Option<f64>) -> Result<Built, crate::validate::S
         };
         p.push(*x, [0.0; 3], rho as f32, Kind::Fluid, next_id + i as u32);
     }
-    let mut state = State {
-        time: 0.0,
-        step: 0,
-        dt_next: model.dt_initial(),
-        particles: p,
-        removed_out_of_domain: 0,
-        first_removal_time: None,
-        open: Default::default(),
-    };
-    let zones = crate::inflow::zones(&scene, &model)?;
+    Ok((p, bodies))
+}
+
+/// The inlet and outlet zones of the scene, initialised in `state`; None without any.
+fn open_boundaries(
+    scene: &Scene,
+    model: &Model,
+    state: &mut State,
+) -> Result<Option<sph_core::OpenBoundaries>, SceneError> {
+    let dp = scene.dp;
+    let zones = crate::inflow::zones(scene, model)?;
     crate::inflow::check_lattice(&zones, &state.particles, dp)?;
     let open = if zones.is_empty() {
         None
     } else {
-        let ob = sph_core::OpenBoundaries::new(&model, zones).map_err(|e| {
-            crate::validate::SceneError::Range {
-                field: "inlet/outlet".into(),
-                value: e,
-                allowed: "zones inside the domain (give a larger `domain`)".into(),
-            }
+        let ob = sph_core::OpenBoundaries::new(model, zones).map_err(|e| SceneError::Range {
+            field: "inlet/outlet".into(),
+            value: e,
+            allowed: "zones inside the domain (give a larger `domain`)".into(),
         })?;
-        ob.init(&model, &mut state);
+        ob.init(model, state);
         Some(ob)
     };
-    Ok(Built {
-        open,
-        n_fluid: g.fluid.len(),
-        n_wall: g.walls.len(),
-        bodies,
-        scene,
-        model,
-        state,
-        joints: Default::default(),
-    })
+    Ok(open)
 }
 
 fn default_domain(g: &Generated, h: f64, dim: Dim) -> Aabb {

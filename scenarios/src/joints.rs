@@ -7,9 +7,7 @@
 
 use crate::validate::{finite3, range, SceneError};
 use mbd::math::DVec3;
-use mbd::{
-    BodyId, Element, Fixed, Free, Hinge, MassProps, Prescribed, Sinusoid, SpringModel,
-};
+use mbd::{BodyId, Element, Fixed, Free, Hinge, MassProps, Prescribed, Sinusoid, SpringModel};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::sync::Arc;
@@ -60,7 +58,6 @@ pub enum Joint {
         params: serde_json::Value,
     },
 }
-
 
 /// What a joint's element is made for.
 pub struct JointSite<'a> {
@@ -150,7 +147,8 @@ impl Joint {
                         return Err(SceneError::Range {
                             field: format!("{f}.frequency"),
                             value: "given with stiffness".into(),
-                            allowed: "either stiffness (N·m/rad) or frequency (Hz), not both".into(),
+                            allowed: "either stiffness (N·m/rad) or frequency (Hz), not both"
+                                .into(),
                         })
                     }
                     (Some(k), None) => range(

@@ -51,20 +51,20 @@ impl Simulation {
         sim
     }
 
-    /// The CPU simulation of a built scene; the scene and its particle counts stay in `built`'s
-    /// other fields.
+    /// The CPU simulation of a built scene. Takes the initial state and the open boundaries
+    /// out of `built`; its scene and particle counts stay there.
     pub fn of(built: &mut Built) -> Result<Self, SceneError> {
+        let compute = Box::new(Cpu::new(&built.model));
+        Simulation::on(built, compute)
+    }
+
+    /// [`Simulation::of`] on the backend `compute`.
+    pub fn on(built: &mut Built, compute: Box<dyn Compute>) -> Result<Self, SceneError> {
         let bodies = crate::bodies::coupler(built)?;
         let model = built.model.clone();
-        let compute = Box::new(Cpu::new(&model));
         let state = std::mem::take(&mut built.state);
-        Ok(Simulation::new(
-            model,
-            state,
-            built.open.take(),
-            bodies,
-            compute,
-        ))
+        let open = built.open.take();
+        Ok(Simulation::new(model, state, open, bodies, compute))
     }
 
     /// Continues from a checkpoint of the same scene.
@@ -77,8 +77,8 @@ impl Simulation {
             _ => {}
         }
         self.state = saved.state.clone();
-        // A fresh backend: its buffers and sort order are of the state it stepped.
-        self.compute = Box::new(Cpu::new(&self.model));
+        // Its buffers and sort order were of the state it stepped.
+        self.compute.reset(&self.model);
         Ok(())
     }
 

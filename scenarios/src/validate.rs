@@ -106,7 +106,16 @@ pub fn validate(s: &Scene) -> Result<(), SceneError> {
         s.end_time > 0.0 && s.end_time <= 1e6,
         "0 < end_time ≤ 1e6 s",
     )?;
-    let p = &s.physics;
+    physics(&s.physics)?;
+    fluid_and_walls(s)?;
+    crate::validate_bodies::bodies(s)?;
+    domain_and_damping(s)?;
+    gauges(s)?;
+    output(&s.output)?;
+    crate::validate_open::validate(s)
+}
+
+fn physics(p: &crate::scene::Physics) -> Result<(), SceneError> {
     range(
         "physics.rho0",
         p.rho0,
@@ -193,6 +202,10 @@ pub fn validate(s: &Scene) -> Result<(), SceneError> {
         (0.0..1.0).contains(&p.dt_min_ratio),
         "0 ≤ dt_min_ratio < 1",
     )?;
+    Ok(())
+}
+
+fn fluid_and_walls(s: &Scene) -> Result<(), SceneError> {
     if s.fluid.is_empty() {
         return Err(SceneError::Range {
             field: "fluid".into(),
@@ -207,7 +220,10 @@ pub fn validate(s: &Scene) -> Result<(), SceneError> {
     for (i, w) in s.walls.iter().enumerate() {
         wall(&format!("walls[{i}]"), w, s)?;
     }
-    crate::validate_bodies::bodies(s)?;
+    Ok(())
+}
+
+fn domain_and_damping(s: &Scene) -> Result<(), SceneError> {
     if let Some(d) = &s.domain {
         ordered("domain", d.min, d.max, s.dim)?;
         if s.dim == 2 && d.periodic_y {
@@ -238,6 +254,11 @@ pub fn validate(s: &Scene) -> Result<(), SceneError> {
             "0 ≤ beta ≤ 10000 1/s",
         )?;
     }
+    Ok(())
+}
+
+/// Names that can name files, each used once; the ranges of elevation and volume gauges.
+fn gauges(s: &Scene) -> Result<(), SceneError> {
     let mut names = std::collections::HashSet::new();
     for (i, g) in s.gauges.iter().enumerate() {
         let n = g.name();
@@ -276,7 +297,10 @@ pub fn validate(s: &Scene) -> Result<(), SceneError> {
             )?;
         }
     }
-    let o = &s.output;
+    Ok(())
+}
+
+fn output(o: &crate::scene::Output) -> Result<(), SceneError> {
     range(
         "output.vtk_interval",
         o.vtk_interval,
@@ -294,8 +318,7 @@ pub fn validate(s: &Scene) -> Result<(), SceneError> {
         o.checkpoint_interval,
         o.checkpoint_interval >= 0.0,
         "≥ 0 s (0 = only at the end)",
-    )?;
-    crate::validate_open::validate(s)
+    )
 }
 
 /// Checks one wall (or body shape) under the field name `prefix`.

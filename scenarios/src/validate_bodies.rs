@@ -55,65 +55,79 @@ pub(crate) fn bodies(s: &Scene) -> Result<(), SceneError> {
             });
         }
         wall(&format!("{at}.shape"), &b.shape, s)?;
-        match &b.mass {
-            BodyMass::Density(d) => range(
-                format!("{at}.mass.density"),
-                *d,
-                (1.0..=1e5).contains(d),
-                "1 to 100000 kg/m³",
-            )?,
-            BodyMass::Explicit { mass, com, inertia } => {
-                range(
-                    format!("{at}.mass.explicit.mass"),
-                    *mass,
-                    *mass > 0.0 && mass.is_finite(),
-                    "> 0 kg",
-                )?;
-                finite3(&format!("{at}.mass.explicit.com"), *com)?;
-                for (k, v) in inertia.iter().enumerate() {
-                    range(
-                        format!("{at}.mass.explicit.inertia[{k}]"),
-                        *v,
-                        *v > 0.0 && v.is_finite(),
-                        "> 0 kg·m² (principal moments about the centre of mass)",
-                    )?;
-                }
-            }
-        }
+        mass(&at, &b.mass)?;
         b.joint.validate(&at)?;
         load_bands(&at, &b.load_bands)?;
-        for (j, m) in b.moorings.iter().enumerate() {
-            let f = format!("{at}.moorings[{j}]");
-            finite3(&format!("{f}.fairlead"), m.fairlead)?;
-            finite3(&format!("{f}.anchor"), m.anchor)?;
+        moorings(&at, b)?;
+    }
+    coupling(&s.coupling)
+}
+
+fn mass(at: &str, m: &BodyMass) -> Result<(), SceneError> {
+    match m {
+        BodyMass::Density(d) => range(
+            format!("{at}.mass.density"),
+            *d,
+            (1.0..=1e5).contains(d),
+            "1 to 100000 kg/m³",
+        )?,
+        BodyMass::Explicit { mass, com, inertia } => {
             range(
-                format!("{f}.stiffness"),
-                m.stiffness,
-                m.stiffness > 0.0 && m.stiffness.is_finite(),
-                "> 0 N/m",
+                format!("{at}.mass.explicit.mass"),
+                *mass,
+                *mass > 0.0 && mass.is_finite(),
+                "> 0 kg",
             )?;
-            range(
-                format!("{f}.damping"),
-                m.damping,
-                m.damping >= 0.0,
-                "≥ 0 N·s/m",
-            )?;
-            range(
-                format!("{f}.rest_length"),
-                m.rest_length,
-                m.rest_length >= 0.0,
-                "≥ 0 m",
-            )?;
-            if !matches!(b.joint, Joint::Free { .. }) {
-                return Err(SceneError::Range {
-                    field: format!("{at}.moorings"),
-                    value: format!("{} lines", b.moorings.len()),
-                    allowed: "moorings only on a body whose joint is \"free\"".into(),
-                });
+            finite3(&format!("{at}.mass.explicit.com"), *com)?;
+            for (k, v) in inertia.iter().enumerate() {
+                range(
+                    format!("{at}.mass.explicit.inertia[{k}]"),
+                    *v,
+                    *v > 0.0 && v.is_finite(),
+                    "> 0 kg·m² (principal moments about the centre of mass)",
+                )?;
             }
         }
     }
-    let c = &s.coupling;
+    Ok(())
+}
+
+/// Mooring lines, only on a free body.
+fn moorings(at: &str, b: &crate::scene::Body) -> Result<(), SceneError> {
+    for (j, m) in b.moorings.iter().enumerate() {
+        let f = format!("{at}.moorings[{j}]");
+        finite3(&format!("{f}.fairlead"), m.fairlead)?;
+        finite3(&format!("{f}.anchor"), m.anchor)?;
+        range(
+            format!("{f}.stiffness"),
+            m.stiffness,
+            m.stiffness > 0.0 && m.stiffness.is_finite(),
+            "> 0 N/m",
+        )?;
+        range(
+            format!("{f}.damping"),
+            m.damping,
+            m.damping >= 0.0,
+            "≥ 0 N·s/m",
+        )?;
+        range(
+            format!("{f}.rest_length"),
+            m.rest_length,
+            m.rest_length >= 0.0,
+            "≥ 0 m",
+        )?;
+        if !matches!(b.joint, Joint::Free { .. }) {
+            return Err(SceneError::Range {
+                field: format!("{at}.moorings"),
+                value: format!("{} lines", b.moorings.len()),
+                allowed: "moorings only on a body whose joint is \"free\"".into(),
+            });
+        }
+    }
+    Ok(())
+}
+
+fn coupling(c: &crate::scene::Coupling) -> Result<(), SceneError> {
     range(
         "coupling.period_fraction",
         c.period_fraction,

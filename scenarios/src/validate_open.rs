@@ -92,82 +92,7 @@ fn current(s: &Scene, i: &Inlet) -> Result<(), SceneError> {
 
 pub fn validate(s: &Scene) -> Result<(), SceneError> {
     if let Some(i) = &s.inlet {
-        plane(
-            "inlet",
-            s,
-            i.x,
-            i.layers,
-            i.bed,
-            i.still_water_level,
-            i.z_max,
-        )?;
-        range(
-            "inlet.ramp",
-            i.ramp,
-            i.ramp >= 0.0 && i.ramp <= s.end_time,
-            "0 ≤ ramp ≤ end_time (s)",
-        )?;
-        current(s, i)?;
-        if let Some(c) = &i.level_control {
-            for (f, v) in [("tau", c.tau), ("filter", c.filter)] {
-                range(
-                    format!("inlet.level_control.{f}"),
-                    v,
-                    v > 0.0 && v <= s.end_time,
-                    "0 < value ≤ end_time (s)",
-                )?;
-            }
-        }
-        let room = i.z_max - i.still_water_level;
-        match &i.wave {
-            WaveSpec::Still | WaveSpec::TimeSeries { .. } => {}
-            WaveSpec::Regular { height, period, .. } => {
-                range(
-                    "inlet.wave.regular.height",
-                    *height,
-                    *height > 0.0 && 0.5 * height <= room,
-                    &format!(
-                        "0 < height ≤ 2 (z_max − still_water_level) = {} m",
-                        2.0 * room
-                    ),
-                )?;
-                range(
-                    "inlet.wave.regular.period",
-                    *period,
-                    *period > 0.0 && *period <= 100.0,
-                    "0 < period ≤ 100 s",
-                )?;
-            }
-            WaveSpec::Focused {
-                amplitude,
-                peak_period,
-                components,
-                ..
-            } => {
-                if let Some(a) = amplitude {
-                    range(
-                        "inlet.wave.focused.amplitude",
-                        *a,
-                        *a > 0.0 && *a <= room,
-                        &format!("0 < amplitude ≤ z_max − still_water_level = {room} m"),
-                    )?;
-                }
-                if let Some(t) = peak_period {
-                    range(
-                        "inlet.wave.focused.peak_period",
-                        *t,
-                        *t > 0.0 && *t <= 100.0,
-                        "0 < peak_period ≤ 100 s",
-                    )?;
-                }
-                range(
-                    "inlet.wave.focused.components",
-                    *components as f64,
-                    (4..=1024).contains(components),
-                    "4 to 1024 components",
-                )?;
-            }
-        }
+        inlet(s, i)?;
     }
     if let Some(o) = &s.outlet {
         plane(
@@ -197,6 +122,91 @@ pub fn validate(s: &Scene) -> Result<(), SceneError> {
             )?;
         }
     }
+    gauges(s)
+}
+
+fn inlet(s: &Scene, i: &Inlet) -> Result<(), SceneError> {
+    plane(
+        "inlet",
+        s,
+        i.x,
+        i.layers,
+        i.bed,
+        i.still_water_level,
+        i.z_max,
+    )?;
+    range(
+        "inlet.ramp",
+        i.ramp,
+        i.ramp >= 0.0 && i.ramp <= s.end_time,
+        "0 ≤ ramp ≤ end_time (s)",
+    )?;
+    current(s, i)?;
+    if let Some(c) = &i.level_control {
+        for (f, v) in [("tau", c.tau), ("filter", c.filter)] {
+            range(
+                format!("inlet.level_control.{f}"),
+                v,
+                v > 0.0 && v <= s.end_time,
+                "0 < value ≤ end_time (s)",
+            )?;
+        }
+    }
+    let room = i.z_max - i.still_water_level;
+    match &i.wave {
+        WaveSpec::Still | WaveSpec::TimeSeries { .. } => {}
+        WaveSpec::Regular { height, period, .. } => {
+            range(
+                "inlet.wave.regular.height",
+                *height,
+                *height > 0.0 && 0.5 * height <= room,
+                &format!(
+                    "0 < height ≤ 2 (z_max − still_water_level) = {} m",
+                    2.0 * room
+                ),
+            )?;
+            range(
+                "inlet.wave.regular.period",
+                *period,
+                *period > 0.0 && *period <= 100.0,
+                "0 < period ≤ 100 s",
+            )?;
+        }
+        WaveSpec::Focused {
+            amplitude,
+            peak_period,
+            components,
+            ..
+        } => {
+            if let Some(a) = amplitude {
+                range(
+                    "inlet.wave.focused.amplitude",
+                    *a,
+                    *a > 0.0 && *a <= room,
+                    &format!("0 < amplitude ≤ z_max − still_water_level = {room} m"),
+                )?;
+            }
+            if let Some(t) = peak_period {
+                range(
+                    "inlet.wave.focused.peak_period",
+                    *t,
+                    *t > 0.0 && *t <= 100.0,
+                    "0 < peak_period ≤ 100 s",
+                )?;
+            }
+            range(
+                "inlet.wave.focused.components",
+                *components as f64,
+                (4..=1024).contains(components),
+                "4 to 1024 components",
+            )?;
+        }
+    }
+    Ok(())
+}
+
+/// The open-boundary gauges: a balance needs a zone; a profile needs a range and a time.
+fn gauges(s: &Scene) -> Result<(), SceneError> {
     for (gi, g) in s.gauges.iter().enumerate() {
         if matches!(g, Gauge::Balance { .. }) && s.inlet.is_none() && s.outlet.is_none() {
             return Err(SceneError::Range {

@@ -109,7 +109,10 @@ fn scene(stiffness: f64, joint_type: &str) -> scenarios::scene::Scene {
 }
 
 fn tmp(tag: &str) -> std::path::PathBuf {
-    std::env::temp_dir().join(format!("spindrift-custom-joint-{}-{tag}", std::process::id()))
+    std::env::temp_dir().join(format!(
+        "spindrift-custom-joint-{}-{tag}",
+        std::process::id()
+    ))
 }
 
 #[test]
@@ -140,12 +143,18 @@ fn a_custom_joint_type_runs_from_a_scene_as_its_element_says() {
     let period = (ups[ups.len() - 1] - ups[0]) / (ups.len() - 1) as f64;
     let expected = 2.0 * std::f64::consts::PI * (m / k).sqrt();
     let err = period / expected - 1.0;
-    println!("period {period:.5} s against {expected:.5} s ({:+.3}%)", 100.0 * err);
+    println!(
+        "period {period:.5} s against {expected:.5} s ({:+.3}%)",
+        100.0 * err
+    );
     assert!(err.abs() < 0.01, "period {period} against {expected}");
     let lowest = rec.iter().map(|r| r.com.z).fold(f64::INFINITY, f64::min);
     let mean_deflection = 0.5 * (z0 - lowest);
     let err_a = mean_deflection / a - 1.0;
-    println!("static deflection {mean_deflection:.5} m against {a} m ({:+.3}%)", 100.0 * err_a);
+    println!(
+        "static deflection {mean_deflection:.5} m against {a} m ({:+.3}%)",
+        100.0 * err_a
+    );
     assert!(err_a.abs() < 0.02, "deflection {mean_deflection}");
     let _ = std::fs::remove_dir_all(&out);
 }

@@ -82,6 +82,10 @@ pub trait Compute: Send {
     /// returned matches that order.
     fn view(&mut self, model: &Model, state: &mut State) -> &Grid;
 
+    /// Forgets every buffer and the sort order: the state was replaced (a restore from a
+    /// checkpoint).
+    fn reset(&mut self, model: &Model);
+
     /// Bytes held per particle by the particles and the backend's buffers.
     fn bytes_per_particle(&self, n: usize) -> f64;
 }

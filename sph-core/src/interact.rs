@@ -205,6 +205,35 @@ fn shift32(s: [f64; 3]) -> [f32; 3] {
     [s[0] as f32, s[1] as f32, s[2] as f32]
 }
 
+/// Puts the indices of `pk[start..stop]` closer than 2h to `o` into `hits`; returns how
+/// many. Branch-free: a hit-or-miss branch per candidate is unpredictable (a third to a half
+/// hit) and its mispredictions cost more than the arithmetic.
+#[inline(always)]
+fn within_support(
+    c: &PairConsts,
+    pk: &[Packed],
+    start: usize,
+    stop: usize,
+    o: [f32; 3],
+    hits: &mut [u32; HITS],
+) -> usize {
+    let mut n = 0usize;
+    for (j, pb) in pk[start..stop].iter().enumerate() {
+        let (rx, ry, rz) = (o[0] - pb.x[0], o[1] - pb.x[1], o[2] - pb.x[2]);
+        let r2 = rx * rx + ry * ry + rz * rz;
+        hits[n] = (start + j) as u32;
+        n += (r2 < c.support2) as usize;
+    }
+    n
+}
+
+/// The velocity of a relative to b and its projection on r.
+#[inline(always)]
+fn relative(va: [f32; 3], vb: [f32; 3], r: [f32; 3]) -> (f32, f32, f32, f32) {
+    let (x, y, z) = (va[0] - vb[0], va[1] - vb[1], va[2] - vb[2]);
+    (x, y, z, x * r[0] + y * r[1] + z * r[2])
+}
+
 /// The pair sums of particle `a`: a fluid particle over all its neighbours, or (`BODY`) a body
 /// particle over its fluid neighbours only, with no diffusion and no gravity, seeing itself
 /// with the velocity the fluid's viscous term sees.
@@ -233,21 +262,13 @@ fn pair_sum<const BODY: bool>(
         let s = shift32(s);
         let (ox, oy, oz) = (xa[0] - s[0], xa[1] - s[1], xa[2] - s[2]);
         // Two passes per chunk: a branch-free filter that keeps the candidates closer than
-        // 2h, then the pair terms over those only. A hit-or-miss branch per candidate is
-        // unpredictable (a third to a half hit) and its mispredictions cost more than the
-        // arithmetic.
+        // 2h, then the pair terms over those only.
         let mut chunk = start as usize;
         let end = end as usize;
         while chunk < end {
             let stop = end.min(chunk + HITS);
             let mut hits = [0u32; HITS];
-            let mut n = 0usize;
-            for (j, pb) in pk[chunk..stop].iter().enumerate() {
-                let (rx, ry, rz) = (ox - pb.x[0], oy - pb.x[1], oz - pb.x[2]);
-                let r2 = rx * rx + ry * ry + rz * rz;
-                hits[n] = (chunk + j) as u32;
-                n += (r2 < c.support2) as usize;
-            }
+            let n = within_support(c, pk, chunk, stop, [ox, oy, oz], &mut hits);
             chunk = stop;
             for &b in &hits[..n] {
                 let b = b as usize;
@@ -278,14 +299,11 @@ fn pair_sum<const BODY: bool>(
                 }
                 // Momentum: pressure plus Monaghan's artificial viscosity on approach.
                 let (vx, vy, vz, vr) = if BODY {
-                    let (x, y, z) = (va_visc[0] - vb[0], va_visc[1] - vb[1], va_visc[2] - vb[2]);
-                    (x, y, z, x * rx + y * ry + z * rz)
+                    relative(va_visc, vb, [rx, ry, rz])
                 } else if fluid_b || wall_visc.is_empty() {
                     (vx, vy, vz, vr)
                 } else {
-                    let w = wall_visc[b];
-                    let (x, y, z) = (va[0] - w[0], va[1] - w[1], va[2] - w[2]);
-                    (x, y, z, x * rx + y * ry + z * rz)
+                    relative(va, wall_visc[b], [rx, ry, rz])
                 };
                 let mu = c.h * vr * inv_r2e;
                 let pi = if vr < 0.0 {

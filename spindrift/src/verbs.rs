@@ -44,6 +44,9 @@ pub fn run(a: RunArgs) -> ExitCode {
     let (mut progress, mut plots) = (Progress::new(), ForcePlots);
     let r = match runner::run_observed(built, resume, &opts, &mut [&mut progress, &mut plots]) {
         Ok(r) => r,
+        Err(e @ (runner::RunError::Scene(_) | runner::RunError::Resume(_))) => {
+            return fail(2, &e.to_string())
+        }
         Err(e) => return fail(1, &e.to_string()),
     };
     let s = &r.summary;
@@ -68,7 +71,11 @@ pub fn run(a: RunArgs) -> ExitCode {
 
 pub fn check(a: CheckArgs) -> ExitCode {
     threads(a.threads);
-    match builtin::resolve(&a.scene).and_then(|s| build::build(&s, a.dp)) {
+    // The body graph too: a joint's own parameters are checked when it is built.
+    let built = builtin::resolve(&a.scene)
+        .and_then(|s| build::build(&s, a.dp))
+        .and_then(|b| scenarios::bodies::coupler(&b).map(|_| b));
+    match built {
         Ok(b) => {
             print!("{}", check::report(&b, rayon::current_num_threads()));
             ExitCode::SUCCESS

@@ -9,7 +9,7 @@ use crate::plot::{self, Series};
 use crate::wave_analysis::{harmonic, reflection_two_gauge, zero_crossing};
 use scenarios::inflow::target_model;
 use scenarios::scene::{Gauge, Scene};
-use scenarios::scene_open::WaveSpec;
+use scenarios::scene_open::{Inlet, WaveSpec};
 use serde::Serialize;
 use std::path::Path;
 use waves::{dispersion, WaveModel};
@@ -121,6 +121,33 @@ pub(crate) fn zeroed(sim: Vec<(f64, f64)>) -> (Vec<(f64, f64)>, f64) {
     (sim.into_iter().map(|p| (p.0, p.1 - z0)).collect(), z0)
 }
 
+/// What every part of the analysis reads: the run, its scene, the inlet and its theory.
+struct WaveRun<'a> {
+    dir: &'a Path,
+    scene: &'a Scene,
+    inlet: &'a Inlet,
+    wave: &'a dyn WaveModel,
+    /// Where the plots go.
+    out: &'a Path,
+}
+
+/// A regular wave's gauge record, zeroed, with the start of its analysis window.
+struct Record {
+    name: String,
+    x: f64,
+    sim: Vec<(f64, f64)>,
+    t0: f64,
+}
+
+/// The regular wave's dispersion at the inlet's depth.
+struct Regular {
+    height: f64,
+    period: f64,
+    k: f64,
+    cg: f64,
+    omega: f64,
+}
+
 pub fn analyse(run: &Path) -> Result<WaveReport, String> {
     let scene = scenarios::validate::load(&run.join("scene.json")).map_err(|e| e.to_string())?;
     let inlet = scene
@@ -139,143 +166,26 @@ pub fn analyse(run: &Path) -> Result<WaveReport, String> {
         dp: scene.dp,
         ..Default::default()
     };
-    let gauges = elevation_gauges(&scene);
-    let damp_start = scene
-        .damping
-        .iter()
-        .map(|d| d.x0.min(d.x1))
-        .fold(f64::INFINITY, f64::min);
+    let ctx = WaveRun {
+        dir: run,
+        scene: &scene,
+        inlet,
+        wave: &*wave,
+        out: &out,
+    };
     match &inlet.wave {
         WaveSpec::Regular { height, period, .. } => {
             let k = dispersion::wavenumber_from_period(*period, depth, g);
-            let cg = dispersion::group_speed(k, depth, g);
-            let omega = std::f64::consts::TAU / period;
-            for g in &scene.gauges {
-                if let Gauge::Volume { name, x_min, x_max } = g {
-                    let (sim, _) = zeroed(gauge_series(run, name, 1)?);
-                    let t_end = sim.last().map_or(0.0, |p| p.0);
-                    let t0 = inlet.ramp + (x_max - inlet.x) / cg + period;
-                    let t1 = t0 + ((t_end - t0) / period).floor() * period;
-                    let periods = ((t1 - t0) / period).round() as usize;
-                    let period_means = (0..periods)
-                        .filter_map(|n| {
-                            let a = t0 + n as f64 * period;
-                            mean(sim.iter().filter(|p| p.0 >= a && p.0 < a + period))
-                        })
-                        .collect();
-                    if let Some(drift) = mean(sim.iter().filter(|p| p.0 >= t0 && p.0 < t1)) {
-                        rep.levels.push(LevelResult {
-                            gauge: name.clone(),
-                            x_min: *x_min,
-                            x_max: *x_max,
-                            t0,
-                            t1,
-                            drift,
-                            period_means,
-                        });
-                    }
-                }
-            }
-            let mut zeroed_all = vec![];
-            for (name, x) in &gauges {
-                let (sim, _) = zeroed(gauge_series(run, name, 1)?);
-                let t_end = sim.last().map_or(0.0, |p| p.0);
-                // After the ramp and the front (which travels at the group speed) have
-                // passed, plus one period for the front's own spread.
-                let t0 = inlet.ramp + (x - inlet.x) / cg + period;
-                if let Some(st) = zero_crossing(&sim, t0, t_end) {
-                    let h1 =
-                        harmonic(&sim, t0, t_end, omega).map_or(f64::NAN, |z| 2.0 * z.0.hypot(z.1));
-                    rep.regular.push(GaugeResult {
-                        gauge: name.clone(),
-                        x: *x,
-                        t0,
-                        t1: t_end,
-                        waves: st.waves,
-                        height: st.height,
-                        height_target: *height,
-                        height_error: st.height / height - 1.0,
-                        period: st.period,
-                        period_error: st.period / period - 1.0,
-                        height_harmonic: h1,
-                        height_harmonic_error: h1 / height - 1.0,
-                        mean_drift: st.mean,
-                    });
-                }
-                let theory: Vec<(f64, f64)> = sim
-                    .iter()
-                    .filter(|p| p.0 >= t0)
-                    .map(|p| (p.0, wave.elevation(*x, 0.0, p.0)))
-                    .collect();
-                plot_pair(&out, name, &sim, &theory, "theory (no ramp)")?;
-                zeroed_all.push((name.clone(), *x, sim, t0));
-            }
-            // Reflection: the pair nearest L/4 apart, both upstream of the damping.
-            let quarter = std::f64::consts::FRAC_PI_2 / k;
-            let mut best: Option<(f64, usize, usize)> = None;
-            for i in 0..zeroed_all.len() {
-                for j in 0..zeroed_all.len() {
-                    let dx = zeroed_all[j].1 - zeroed_all[i].1;
-                    if dx > 0.0 && zeroed_all[j].1 <= damp_start {
-                        let miss = (dx - quarter).abs();
-                        if best.is_none_or(|b| miss < b.0) {
-                            best = Some((miss, i, j));
-                        }
-                    }
-                }
-            }
-            if let Some((_, i, j)) = best {
-                let (a, b) = (&zeroed_all[i], &zeroed_all[j]);
-                // Only once the wave reflected at the start of the damping can be back at the
-                // gauges, and over at least three periods: an earlier window would report the
-                // absence of a reflection that has not arrived yet.
-                let back = inlet.ramp + (2.0 * damp_start.min(1e9) - a.1 - inlet.x) / cg;
-                let t0 = a.3.max(b.3).max(back);
-                let t1 = a.2.last().map_or(0.0, |p| p.0);
-                if t1 - t0 >= 3.0 * period {
-                    if let Some(r) = reflection_two_gauge(&a.2, &b.2, b.1 - a.1, k, omega, t0, t1) {
-                        rep.reflection = Some((a.0.clone(), b.0.clone(), r.coefficient));
-                    }
-                }
-            }
+            let reg = Regular {
+                height: *height,
+                period: *period,
+                k,
+                cg: dispersion::group_speed(k, depth, g),
+                omega: std::f64::consts::TAU / period,
+            };
+            analyse_regular(&ctx, &reg, &mut rep)?;
         }
-        WaveSpec::Focused { focus_x, .. } => {
-            let mut by_x = gauges.clone();
-            by_x.sort_by(|a, b| a.1.total_cmp(&b.1));
-            for (name, x) in &by_x {
-                let (sim, _) = zeroed(gauge_series(run, name, 1)?);
-                let theory: Vec<(f64, f64)> = sim
-                    .iter()
-                    .map(|p| (p.0, wave.elevation(*x, 0.0, p.0)))
-                    .collect();
-                rep.track.push(crest_against(name, *x, &sim, &theory));
-                plot_pair(&out, name, &sim, &theory, "second-order theory")?;
-            }
-            let f = rep
-                .track
-                .iter()
-                .min_by(|a, b| (a.x - focus_x).abs().total_cmp(&(b.x - focus_x).abs()))
-                .ok_or("compare waves: no elevation gauge")?
-                .clone();
-            let tt = f.time_theory;
-            rep.focus = Some(f);
-            for gauge in &scene.gauges {
-                if let Gauge::Profile { name, x, y, .. } = gauge {
-                    if let Some(p) = profile_at_max(
-                        run,
-                        name,
-                        &*wave,
-                        *x,
-                        *y,
-                        inlet.still_water_level,
-                        tt,
-                        &out,
-                    )? {
-                        rep.profiles.push(p);
-                    }
-                }
-            }
-        }
+        WaveSpec::Focused { focus_x, .. } => analyse_focused(&ctx, *focus_x, &mut rep)?,
         _ => return Err("compare waves: needs a regular or focused inlet wave".into()),
     }
     std::fs::write(
@@ -285,6 +195,189 @@ pub fn analyse(run: &Path) -> Result<WaveReport, String> {
     .map_err(|e| e.to_string())?;
     std::fs::write(out.join("waves.md"), markdown(&rep)).map_err(|e| e.to_string())?;
     Ok(rep)
+}
+
+/// Regular waves: the volume gauges' level, each elevation gauge's height and period, and
+/// the reflection from the gauge pair nearest a quarter wavelength apart.
+fn analyse_regular(run: &WaveRun, reg: &Regular, rep: &mut WaveReport) -> Result<(), String> {
+    let damp_start = run
+        .scene
+        .damping
+        .iter()
+        .map(|d| d.x0.min(d.x1))
+        .fold(f64::INFINITY, f64::min);
+    rep.levels = level_results(run, reg)?;
+    let mut records = vec![];
+    for (name, x) in &elevation_gauges(run.scene) {
+        let (result, record) = regular_gauge(run, reg, name, *x)?;
+        rep.regular.extend(result);
+        records.push(record);
+    }
+    rep.reflection = reflection(run.inlet, reg, &records, damp_start);
+    Ok(())
+}
+
+/// Every volume gauge's mean level over whole periods once the front has passed it.
+fn level_results(run: &WaveRun, reg: &Regular) -> Result<Vec<LevelResult>, String> {
+    let (inlet, period) = (run.inlet, reg.period);
+    let mut levels = vec![];
+    for g in &run.scene.gauges {
+        if let Gauge::Volume { name, x_min, x_max } = g {
+            let (sim, _) = zeroed(gauge_series(run.dir, name, 1)?);
+            let t_end = sim.last().map_or(0.0, |p| p.0);
+            let t0 = inlet.ramp + (x_max - inlet.x) / reg.cg + period;
+            let t1 = t0 + ((t_end - t0) / period).floor() * period;
+            let periods = ((t1 - t0) / period).round() as usize;
+            let period_means = (0..periods)
+                .filter_map(|n| {
+                    let a = t0 + n as f64 * period;
+                    mean(sim.iter().filter(|p| p.0 >= a && p.0 < a + period))
+                })
+                .collect();
+            if let Some(drift) = mean(sim.iter().filter(|p| p.0 >= t0 && p.0 < t1)) {
+                levels.push(LevelResult {
+                    gauge: name.clone(),
+                    x_min: *x_min,
+                    x_max: *x_max,
+                    t0,
+                    t1,
+                    drift,
+                    period_means,
+                });
+            }
+        }
+    }
+    Ok(levels)
+}
+
+/// One elevation gauge under a regular wave: its height and period (None without a whole
+/// wave in the window), its plot against the theory, and its record for the reflection.
+fn regular_gauge(
+    run: &WaveRun,
+    reg: &Regular,
+    name: &str,
+    x: f64,
+) -> Result<(Option<GaugeResult>, Record), String> {
+    let (height, period) = (reg.height, reg.period);
+    let (sim, _) = zeroed(gauge_series(run.dir, name, 1)?);
+    let t_end = sim.last().map_or(0.0, |p| p.0);
+    // After the ramp and the front (which travels at the group speed) have
+    // passed, plus one period for the front's own spread.
+    let t0 = run.inlet.ramp + (x - run.inlet.x) / reg.cg + period;
+    let result = zero_crossing(&sim, t0, t_end).map(|st| {
+        let h1 = harmonic(&sim, t0, t_end, reg.omega).map_or(f64::NAN, |z| 2.0 * z.0.hypot(z.1));
+        GaugeResult {
+            gauge: name.to_string(),
+            x,
+            t0,
+            t1: t_end,
+            waves: st.waves,
+            height: st.height,
+            height_target: height,
+            height_error: st.height / height - 1.0,
+            period: st.period,
+            period_error: st.period / period - 1.0,
+            height_harmonic: h1,
+            height_harmonic_error: h1 / height - 1.0,
+            mean_drift: st.mean,
+        }
+    });
+    let theory: Vec<(f64, f64)> = sim
+        .iter()
+        .filter(|p| p.0 >= t0)
+        .map(|p| (p.0, run.wave.elevation(x, 0.0, p.0)))
+        .collect();
+    plot_pair(run.out, name, &sim, &theory, "theory (no ramp)")?;
+    let record = Record {
+        name: name.to_string(),
+        x,
+        sim,
+        t0,
+    };
+    Ok((result, record))
+}
+
+/// K_r from the gauge pair nearest L/4 apart, both upstream of the damping, over the time
+/// the wave reflected at the damping can be back at them.
+fn reflection(
+    inlet: &Inlet,
+    reg: &Regular,
+    records: &[Record],
+    damp_start: f64,
+) -> Option<(String, String, f64)> {
+    let (i, j) = quarter_wave_pair(records, reg.k, damp_start)?;
+    let (a, b) = (&records[i], &records[j]);
+    // Only once the wave reflected at the start of the damping can be back at the
+    // gauges, and over at least three periods: an earlier window would report the
+    // absence of a reflection that has not arrived yet.
+    let back = inlet.ramp + (2.0 * damp_start.min(1e9) - a.x - inlet.x) / reg.cg;
+    let t0 = a.t0.max(b.t0).max(back);
+    let t1 = a.sim.last().map_or(0.0, |p| p.0);
+    if t1 - t0 >= 3.0 * reg.period {
+        let r = reflection_two_gauge(&a.sim, &b.sim, b.x - a.x, reg.k, reg.omega, t0, t1)?;
+        return Some((a.name.clone(), b.name.clone(), r.coefficient));
+    }
+    None
+}
+
+/// The (upstream, downstream) records nearest a quarter wavelength apart, the downstream one
+/// at or before `damp_start`.
+fn quarter_wave_pair(records: &[Record], k: f64, damp_start: f64) -> Option<(usize, usize)> {
+    let quarter = std::f64::consts::FRAC_PI_2 / k;
+    let mut best: Option<(f64, usize, usize)> = None;
+    for i in 0..records.len() {
+        for j in 0..records.len() {
+            let dx = records[j].x - records[i].x;
+            if dx > 0.0 && records[j].x <= damp_start {
+                let miss = (dx - quarter).abs();
+                if best.is_none_or(|b| miss < b.0) {
+                    best = Some((miss, i, j));
+                }
+            }
+        }
+    }
+    best.map(|(_, i, j)| (i, j))
+}
+
+/// Focused groups: the crest along the flume, at the gauge nearest the focus, and the
+/// velocity profiles at the theory's crest time.
+fn analyse_focused(run: &WaveRun, focus_x: f64, rep: &mut WaveReport) -> Result<(), String> {
+    let mut by_x = elevation_gauges(run.scene);
+    by_x.sort_by(|a, b| a.1.total_cmp(&b.1));
+    for (name, x) in &by_x {
+        let (sim, _) = zeroed(gauge_series(run.dir, name, 1)?);
+        let theory: Vec<(f64, f64)> = sim
+            .iter()
+            .map(|p| (p.0, run.wave.elevation(*x, 0.0, p.0)))
+            .collect();
+        rep.track.push(crest_against(name, *x, &sim, &theory));
+        plot_pair(run.out, name, &sim, &theory, "second-order theory")?;
+    }
+    let f = rep
+        .track
+        .iter()
+        .min_by(|a, b| (a.x - focus_x).abs().total_cmp(&(b.x - focus_x).abs()))
+        .ok_or("compare waves: no elevation gauge")?
+        .clone();
+    let tt = f.time_theory;
+    rep.focus = Some(f);
+    for gauge in &run.scene.gauges {
+        if let Gauge::Profile { name, x, y, .. } = gauge {
+            if let Some(p) = profile_at_max(
+                run.dir,
+                name,
+                run.wave,
+                *x,
+                *y,
+                run.inlet.still_water_level,
+                tt,
+                run.out,
+            )? {
+                rep.profiles.push(p);
+            }
+        }
+    }
+    Ok(())
 }
 
 /// The highest crest of an SPH record against the theory's at the same gauge.

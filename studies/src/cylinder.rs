@@ -159,51 +159,14 @@ pub fn analyse(flume: &Flume, dir: &Path) -> Result<CaseResult, String> {
         .filter(|r| r[1].is_finite())
         .map(|r| (t(r), r[1] - swl))
         .collect();
-    let max_by = |s: &[(f64, f64)]| {
-        s.iter()
-            .copied()
-            .fold((f64::NEG_INFINITY, f64::NAN), |a, b| {
-                if b.1 > a.0 {
-                    (b.1, b.0)
-                } else {
-                    a
-                }
-            })
-    };
-    let crest = max_by(&eta);
-    // The at-maximum capture is the file's last block; earlier blocks are fixed-time ones.
-    let prof_rows = read_csv(&dir.join("gauges/u_focus_profile.csv")).unwrap_or_default();
-    let t_last = prof_rows.last().map_or(f64::NAN, |r| r[0]);
-    let profile: Vec<(f64, f64)> = prof_rows
-        .iter()
-        .filter(|r| r[0] == t_last && r[2].is_finite())
-        .map(|r| (r[2], r[1] - swl))
-        .collect();
+    let crest = highest(&eta);
+    let (t_last, profile) = crest_profile(dir, swl);
     let quarter = 0.25 * flume.case.peak_period();
     let smoothed = smooth(&fx, SMOOTHING);
-    let near_crest: Vec<(f64, f64)> = smoothed
-        .iter()
-        .copied()
-        .filter(|p| (p.0 - crest.1).abs() <= quarter)
-        .collect();
-    let fx_peak = max_by(&near_crest);
+    let fx_peak = peak_within(&smoothed, crest.1, quarter);
     let cycle = load_cycle(&smoothed, fx_peak.1, 2.0 * quarter);
-    let hinged = flume.model == CylinderModel::Hinged;
-    // The first record precedes any fluid load (the joint then holds the dry weight alone).
-    let fold = |f: &dyn Fn(&Vec<f64>) -> f64| body.iter().skip(1).map(f).fold(0.0f64, f64::max);
-    let angle_max = hinged.then(|| fold(&|r| r[8].abs()));
-    let reaction_max =
-        hinged.then(|| fold(&|r| (r[21] * r[21] + r[22] * r[22] + r[23] * r[23]).sqrt()));
-    // The spectrum covers the group's passage: from 3 s before the focus to the end.
-    let window: Vec<(f64, f64)> = fx.iter().copied().filter(|p| p.0 >= -3.0).collect();
-    let dt = window
-        .windows(2)
-        .map(|w| w[1].0 - w[0].0)
-        .fold(f64::INFINITY, f64::min);
-    let spectrum = amplitude_spectrum(&window, dt);
-    let response_peak = spectrum
-        .as_ref()
-        .and_then(|s| s.peak(RESPONSE_BAND.0, RESPONSE_BAND.1));
+    let (angle_max, reaction_max) = hinge_maxima(&body, flume.model == CylinderModel::Hinged);
+    let (spectrum, response_peak) = response_spectrum(&fx);
     let (t0, t1) = (
         fx.first().map_or(-1.0, |p| p.0.max(-3.0)),
         fx.last().map_or(1.0, |p| p.0),
@@ -214,21 +177,13 @@ pub fn analyse(flume: &Flume, dir: &Path) -> Result<CaseResult, String> {
         t1,
         t_last.is_finite().then_some(t_last - flume.lead),
     );
-    // The focal gauge stands at x = 0 (the flume's `eta_focus`), the cylinder's axis at R.
-    let mf_of = |record: &[(f64, f64)]| {
-        let (_, t_crest) = max_by(record);
-        let cyl = waves::Cylinder::PAPER;
-        let f = force_from_elevation(record, 0.005, swl, cyl.radius(), cyl.x, ETA_TAPER)
-            .unwrap_or_default();
-        (peak_near(&f, t_crest, quarter), f)
-    };
     let sph_eta: Vec<(f64, f64)> = eta
         .iter()
         .copied()
         .filter(|p| p.0 >= t0 && p.0 <= t1)
         .collect();
-    let (from_sph, mf_of_eta_series) = mf_of(&sph_eta);
-    let mf_of_eta = (from_sph, mf_of(&reference.eta).0);
+    let (from_sph, mf_of_eta_series) = maccamy_fuchs_of(&sph_eta, swl, quarter);
+    let mf_of_eta = (from_sph, maccamy_fuchs_of(&reference.eta, swl, quarter).0);
     let front_gain = gain(
         &smoothed,
         &mf_of_eta_series,
@@ -251,7 +206,7 @@ pub fn analyse(flume: &Flume, dir: &Path) -> Result<CaseResult, String> {
         summary,
         fx_peak,
         cycle,
-        fx_peak_raw: max_by(&fx),
+        fx_peak_raw: highest(&fx),
         crest,
         angle_max,
         reaction_max,
@@ -266,6 +221,80 @@ pub fn analyse(flume: &Flume, dir: &Path) -> Result<CaseResult, String> {
         waterline,
         reference,
     })
+}
+
+/// The highest value of a (t, value) record and its time, as (value, t); (−∞, NaN) when empty.
+fn highest(s: &[(f64, f64)]) -> (f64, f64) {
+    s.iter()
+        .copied()
+        .fold((f64::NEG_INFINITY, f64::NAN), |a, b| {
+            if b.1 > a.0 {
+                (b.1, b.0)
+            } else {
+                a
+            }
+        })
+}
+
+/// The highest value within `half_width` of `t` (the wave load at the crest, not an acoustic
+/// spike elsewhere), as (value, t).
+fn peak_within(s: &[(f64, f64)], t: f64, half_width: f64) -> (f64, f64) {
+    let near: Vec<(f64, f64)> = s
+        .iter()
+        .copied()
+        .filter(|p| (p.0 - t).abs() <= half_width)
+        .collect();
+    highest(&near)
+}
+
+/// The focal profile gauge's at-maximum capture: its time (NaN without one) and u(z), z
+/// from the still-water level.
+fn crest_profile(dir: &Path, swl: f64) -> (f64, Vec<(f64, f64)>) {
+    // The at-maximum capture is the file's last block; earlier blocks are fixed-time ones.
+    let prof_rows = read_csv(&dir.join("gauges/u_focus_profile.csv")).unwrap_or_default();
+    let t_last = prof_rows.last().map_or(f64::NAN, |r| r[0]);
+    let profile = prof_rows
+        .iter()
+        .filter(|r| r[0] == t_last && r[2].is_finite())
+        .map(|r| (r[2], r[1] - swl))
+        .collect();
+    (t_last, profile)
+}
+
+/// Largest |hinge angle| and |hinge reaction| of the bodies record, hinged model only.
+fn hinge_maxima(body: &[Vec<f64>], hinged: bool) -> (Option<f64>, Option<f64>) {
+    // The first record precedes any fluid load (the joint then holds the dry weight alone).
+    let fold = |f: &dyn Fn(&Vec<f64>) -> f64| body.iter().skip(1).map(f).fold(0.0f64, f64::max);
+    let angle_max = hinged.then(|| fold(&|r| r[8].abs()));
+    let reaction_max =
+        hinged.then(|| fold(&|r| (r[21] * r[21] + r[22] * r[22] + r[23] * r[23]).sqrt()));
+    (angle_max, reaction_max)
+}
+
+/// The Fx spectrum over the group's passage and its highest peak in [`RESPONSE_BAND`].
+fn response_spectrum(fx: &[(f64, f64)]) -> (Option<Spectrum>, Option<(f64, f64)>) {
+    // The spectrum covers the group's passage: from 3 s before the focus to the end.
+    let window: Vec<(f64, f64)> = fx.iter().copied().filter(|p| p.0 >= -3.0).collect();
+    let dt = window
+        .windows(2)
+        .map(|w| w[1].0 - w[0].0)
+        .fold(f64::INFINITY, f64::min);
+    let spectrum = amplitude_spectrum(&window, dt);
+    let response_peak = spectrum
+        .as_ref()
+        .and_then(|s| s.peak(RESPONSE_BAND.0, RESPONSE_BAND.1));
+    (spectrum, response_peak)
+}
+
+/// The linear MacCamy–Fuchs force driven by an elevation record at the focal gauge: its peak
+/// within `quarter` of the record's crest, and the force record.
+fn maccamy_fuchs_of(record: &[(f64, f64)], swl: f64, quarter: f64) -> (f64, Vec<(f64, f64)>) {
+    // The focal gauge stands at x = 0 (the flume's `eta_focus`), the cylinder's axis at R.
+    let (_, t_crest) = highest(record);
+    let cyl = waves::Cylinder::PAPER;
+    let f = force_from_elevation(record, 0.005, swl, cyl.radius(), cyl.x, ETA_TAPER)
+        .unwrap_or_default();
+    (peak_near(&f, t_crest, quarter), f)
 }
 
 /// Centred moving average over `width` seconds of a record sampled at increasing times.

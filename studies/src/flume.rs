@@ -131,6 +131,23 @@ impl Flume {
     }
 
     fn edit(&self, v: &mut Value) -> Result<(), SceneError> {
+        self.check_knobs()?;
+        // Margins beyond the inlet and outlet planes are the template's.
+        let planes = (num(&v["inlet"]["x"]), num(&v["outlet"]["x"]));
+        self.shift_domain(v, planes);
+        let dp = self.dp.unwrap_or_else(|| num(&v["dp"]));
+        self.shift_bed(v, planes, dp);
+        self.move_fluid_and_planes(v);
+        self.set_wave(v)?;
+        self.set_times_and_physics(v);
+        self.drop_gauges_in_inlet(v);
+        set_load_bands(v, dp);
+        v["name"] = Value::from(format!("paper-{}-3d", self.run_name()));
+        Ok(())
+    }
+
+    /// Refuses inlet and outlet planes that crowd the cylinder, and empty times.
+    fn check_knobs(&self) -> Result<(), SceneError> {
         let bad = |field: &str, value: f64, allowed: &str| SceneError::Range {
             field: field.into(),
             value: format!("{value}"),
@@ -158,12 +175,11 @@ impl Flume {
         if !(self.after.is_finite() && self.after > 0.0) {
             return Err(bad("after (--after)", self.after, "> 0 s"));
         }
-        // Margins beyond the inlet and outlet planes are the template's.
-        let (t_in, t_out) = (num(&v["inlet"]["x"]), num(&v["outlet"]["x"]));
-        let shift = |x: &mut Value, plane_t: f64, plane: f64| {
-            // Rounded to the nanometre so that a flume written by hand compares equal.
-            *x = Value::from(((plane + (num(x) - plane_t)) * 1e9).round() / 1e9);
-        };
+        Ok(())
+    }
+
+    /// Moves the domain's x ends with the inlet and outlet planes (`planes`: the template's).
+    fn shift_domain(&self, v: &mut Value, (t_in, t_out): (f64, f64)) {
         for (path, upstream) in [
             (&["domain", "min"][..], true),
             (&["domain", "max"][..], false),
@@ -175,9 +191,12 @@ impl Flume {
                 shift(x, t_out, self.outlet_x)
             }
         }
+    }
+
+    /// Moves the bed's x ends with the planes and deepens it to hold the kernel support.
+    fn shift_bed(&self, v: &mut Value, (t_in, t_out): (f64, f64), dp: f64) {
         // The bed must hold the whole kernel support (2h) of the lowest fluid particles, or
         // coarse runs leak through it; the template's 0.15 m suits only dp ≤ 0.036 m.
-        let dp = self.dp.unwrap_or_else(|| num(&v["dp"]));
         let h = num(&v["physics"]["coefh"]) * 3f64.sqrt() * dp;
         let thickness = ((2.0 * h / dp) - 1e-9).ceil() * dp;
         let wall = &mut v["walls"][0]["box"];
@@ -188,12 +207,20 @@ impl Flume {
         wall["min"][2] = Value::from(low);
         let dmin = &mut v["domain"]["min"][2];
         *dmin = Value::from(num(dmin).min(low - 2.0 * dp));
+    }
+
+    /// Fills the water between the planes and puts the inlet, outlet and damping end on them.
+    fn move_fluid_and_planes(&self, v: &mut Value) {
         let fluid = &mut v["fluid"][0]["box"];
         fluid["min"][0] = Value::from(self.inlet_x);
         fluid["max"][0] = Value::from(self.outlet_x);
         v["inlet"]["x"] = Value::from(self.inlet_x);
         v["outlet"]["x"] = Value::from(self.outlet_x);
         v["damping"][0]["x1"] = Value::from(self.outlet_x);
+    }
+
+    /// The inlet's wave: the case's group focused at `lead`, corrected, or a time series.
+    fn set_wave(&self, v: &mut Value) -> Result<(), SceneError> {
         let wave = &mut v["inlet"]["wave"]["focused"];
         wave["case"] = Value::from(self.case.name());
         wave["focus_t"] = Value::from(self.lead);
@@ -211,6 +238,11 @@ impl Flume {
         if let Some(path) = &self.timeseries {
             v["inlet"]["wave"] = serde_json::json!({ "time_series": { "path": path } });
         }
+        Ok(())
+    }
+
+    /// The end time and the physics knobs given (the others stay the template's).
+    fn set_times_and_physics(&self, v: &mut Value) {
         v["end_time"] = Value::from(self.lead + self.after);
         if let Some(c) = self.coefsound {
             v["physics"]["coefsound"] = Value::from(c);
@@ -221,6 +253,10 @@ impl Flume {
         if let Some(c) = self.cfl {
             v["physics"]["cfl"] = Value::from(c);
         }
+    }
+
+    /// Removes the gauges too close to the inlet plane.
+    fn drop_gauges_in_inlet(&self, v: &mut Value) {
         // Gauges left inside the inlet's buffer would read the imposed wave, not the SPH one.
         let inlet = self.inlet_x;
         if let Some(g) = v["gauges"].as_array_mut() {
@@ -231,23 +267,31 @@ impl Flume {
                     .unwrap_or(true)
             });
         }
-        // Bands one dp tall on the cylinder, edges on the still-water level (the fluid's top):
-        // the load above it is the waterline load quasi-static theory does not hold.
-        let swl = swl_of(v);
-        let body = &mut v["bodies"][0];
-        let shape = &body["shape"]["cylinder"];
-        let (z0, z1) = (num(&shape["z_min"]), num(&shape["z_max"]));
-        let (k0, k1) = (
-            ((z0 - swl) / dp).floor() as i64,
-            ((z1 - swl) / dp).ceil() as i64,
-        );
-        let edges: Vec<f64> = (k0..=k1)
-            .map(|k| ((swl + k as f64 * dp) * 1e9).round() / 1e9)
-            .collect();
-        body["load_bands"] = serde_json::json!(edges);
-        v["name"] = Value::from(format!("paper-{}-3d", self.run_name()));
-        Ok(())
     }
+}
+
+/// Load bands on the cylinder, one `dp` tall.
+fn set_load_bands(v: &mut Value, dp: f64) {
+    // Bands one dp tall on the cylinder, edges on the still-water level (the fluid's top):
+    // the load above it is the waterline load quasi-static theory does not hold.
+    let swl = swl_of(v);
+    let body = &mut v["bodies"][0];
+    let shape = &body["shape"]["cylinder"];
+    let (z0, z1) = (num(&shape["z_min"]), num(&shape["z_max"]));
+    let (k0, k1) = (
+        ((z0 - swl) / dp).floor() as i64,
+        ((z1 - swl) / dp).ceil() as i64,
+    );
+    let edges: Vec<f64> = (k0..=k1)
+        .map(|k| ((swl + k as f64 * dp) * 1e9).round() / 1e9)
+        .collect();
+    body["load_bands"] = serde_json::json!(edges);
+}
+
+/// Moves a template x by the move of its plane from `plane_t` to `plane`.
+fn shift(x: &mut Value, plane_t: f64, plane: f64) {
+    // Rounded to the nanometre so that a flume written by hand compares equal.
+    *x = Value::from(((plane + (num(x) - plane_t)) * 1e9).round() / 1e9);
 }
 
 fn swl_of(v: &Value) -> f64 {

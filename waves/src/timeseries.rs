@@ -155,6 +155,221 @@ fn parse_column(field: &str) -> Option<(bool, f64, f64)> {
     (x.is_finite() && z.is_finite()).then_some((false, x, z))
 }
 
+/// The error for a section closed with too few heights for the parabola.
+fn too_few_heights(sec: &Section) -> String {
+    format!(
+        "section x = {} has {} velocity heights; at least 3 are needed for the parabolic fit",
+        sec.x,
+        sec.heights.len()
+    )
+}
+
+/// The sections the header's columns after `t` declare, with their heights and no data yet.
+fn parse_header(
+    hline: usize,
+    header: &str,
+    names: &[&str],
+    depth: f64,
+) -> Result<Vec<Section>, TimeSeriesError> {
+    if names[0] != "t" {
+        return Err(syntax(
+            hline,
+            1,
+            "",
+            names[0],
+            "the first column must be 't'",
+        ));
+    }
+    let mut sections: Vec<Section> = Vec::new();
+    for (c, name) in names.iter().enumerate().skip(1) {
+        let col = c + 1;
+        let Some((is_eta, x, z)) = parse_column(name) else {
+            return Err(syntax(
+                hline,
+                col,
+                "",
+                name,
+                "expected 'eta@x=<m>' or 'u@x=<m>;z=<m>'",
+            ));
+        };
+        if is_eta {
+            open_section(&mut sections, x, (hline, col, name))?;
+        } else {
+            add_height(&mut sections, x, z, depth, (hline, col, name))?;
+        }
+    }
+    match sections.last() {
+        None => Err(syntax(
+            hline,
+            names.len(),
+            "",
+            header,
+            "no section columns after 't'",
+        )),
+        Some(s) if s.heights.len() < 3 => Err(syntax(
+            hline,
+            names.len(),
+            "",
+            names[names.len() - 1],
+            too_few_heights(s),
+        )),
+        _ => Ok(sections),
+    }
+}
+
+/// Where a header field sits, for its error: (line, column, field).
+type HeaderAt<'a> = (usize, usize, &'a str);
+
+/// Starts the section of an `eta@x=X` column, once the previous one is complete.
+fn open_section(
+    sections: &mut Vec<Section>,
+    x: f64,
+    (hline, col, name): HeaderAt,
+) -> Result<(), TimeSeriesError> {
+    if let Some(last) = sections.last() {
+        if last.heights.len() < 3 {
+            return Err(syntax(hline, col, "", name, too_few_heights(last)));
+        }
+        if x <= last.x {
+            return Err(syntax(
+                hline,
+                col,
+                "",
+                name,
+                format!(
+                    "sections must be in strictly increasing x (previous x = {})",
+                    last.x
+                ),
+            ));
+        }
+    }
+    sections.push(Section {
+        x,
+        heights: Vec::new(),
+        eta: Vec::new(),
+        u: Vec::new(),
+    });
+    Ok(())
+}
+
+/// Adds the height of a `u@x=X;z=Z` column to its section.
+fn add_height(
+    sections: &mut [Section],
+    x: f64,
+    z: f64,
+    depth: f64,
+    (hline, col, name): HeaderAt,
+) -> Result<(), TimeSeriesError> {
+    let Some(sec) = sections.last_mut() else {
+        return Err(syntax(
+            hline,
+            col,
+            "",
+            name,
+            "a velocity column must follow its section's 'eta@x=' column",
+        ));
+    };
+    if x != sec.x {
+        return Err(syntax(
+            hline,
+            col,
+            "",
+            name,
+            format!("x differs from its section's eta column (x = {})", sec.x),
+        ));
+    }
+    if let Some(&zl) = sec.heights.last() {
+        if z <= zl {
+            return Err(syntax(
+                hline,
+                col,
+                "",
+                name,
+                format!("heights must increase within a section (previous z = {zl})"),
+            ));
+        }
+    }
+    if z < -depth {
+        return Err(syntax(
+            hline,
+            col,
+            "",
+            name,
+            format!("height below the bed (depth {depth} m)"),
+        ));
+    }
+    sec.heights.push(z);
+    Ok(())
+}
+
+/// Reads the data lines into `sections`; returns the times.
+fn read_rows<'a>(
+    lines: impl Iterator<Item = (usize, &'a str)>,
+    names: &[&str],
+    sections: &mut [Section],
+) -> Result<Vec<f64>, TimeSeriesError> {
+    let mut times: Vec<f64> = Vec::new();
+    let mut row = Vec::with_capacity(names.len());
+    for (line, text) in lines {
+        row.clear();
+        let fields = parse_row(line, text, names, &mut row)?;
+        if let Some(&tl) = times.last() {
+            if row[0] <= tl {
+                return Err(syntax(
+                    line,
+                    1,
+                    "t",
+                    fields[0],
+                    format!("time must increase (previous t = {tl})"),
+                ));
+            }
+        }
+        times.push(row[0]);
+        let mut c = 1;
+        for sec in sections.iter_mut() {
+            sec.eta.push(row[c]);
+            c += 1;
+            for _ in 0..sec.heights.len() {
+                sec.u.push(row[c]);
+                c += 1;
+            }
+        }
+    }
+    Ok(times)
+}
+
+/// Splits one data line into `row`, checking its field count and that every field is a
+/// finite number; returns the fields' text.
+fn parse_row<'a>(
+    line: usize,
+    text: &'a str,
+    names: &[&str],
+    row: &mut Vec<f64>,
+) -> Result<Vec<&'a str>, TimeSeriesError> {
+    let fields: Vec<&str> = text.split(',').map(str::trim).collect();
+    if fields.len() != names.len() {
+        let (col, value) = if fields.len() > names.len() {
+            (names.len() + 1, fields[names.len()])
+        } else {
+            (fields.len(), fields[fields.len() - 1])
+        };
+        return Err(syntax(
+            line,
+            col,
+            names.get(col - 1).copied().unwrap_or(""),
+            value,
+            format!("{} fields, the header has {}", fields.len(), names.len()),
+        ));
+    }
+    for (c, f) in fields.iter().enumerate() {
+        match f.parse::<f64>() {
+            Ok(v) if v.is_finite() => row.push(v),
+            _ => return Err(syntax(line, c + 1, names[c], f, "not a finite number")),
+        }
+    }
+    Ok(fields)
+}
+
 impl TimeSeriesWave {
     /// Reads a time-series file (layout in the module documentation); `depth` (m) is the
     /// water depth at the sections.
@@ -185,153 +400,8 @@ impl TimeSeriesWave {
             )
         })?;
         let names: Vec<&str> = header.split(',').map(str::trim).collect();
-        if names[0] != "t" {
-            return Err(syntax(
-                hline,
-                1,
-                "",
-                names[0],
-                "the first column must be 't'",
-            ));
-        }
-        let mut sections: Vec<Section> = Vec::new();
-        for (c, name) in names.iter().enumerate().skip(1) {
-            let col = c + 1;
-            let Some((is_eta, x, z)) = parse_column(name) else {
-                return Err(syntax(
-                    hline,
-                    col,
-                    "",
-                    name,
-                    "expected 'eta@x=<m>' or 'u@x=<m>;z=<m>'",
-                ));
-            };
-            if is_eta {
-                if let Some(last) = sections.last() {
-                    if last.heights.len() < 3 {
-                        return Err(syntax(hline, col, "", name, format!(
-                            "section x = {} has {} velocity heights; at least 3 are needed for the parabolic fit",
-                            last.x, last.heights.len()
-                        )));
-                    }
-                    if x <= last.x {
-                        return Err(syntax(
-                            hline,
-                            col,
-                            "",
-                            name,
-                            format!(
-                                "sections must be in strictly increasing x (previous x = {})",
-                                last.x
-                            ),
-                        ));
-                    }
-                }
-                sections.push(Section {
-                    x,
-                    heights: Vec::new(),
-                    eta: Vec::new(),
-                    u: Vec::new(),
-                });
-            } else {
-                let Some(sec) = sections.last_mut() else {
-                    return Err(syntax(
-                        hline,
-                        col,
-                        "",
-                        name,
-                        "a velocity column must follow its section's 'eta@x=' column",
-                    ));
-                };
-                if x != sec.x {
-                    return Err(syntax(
-                        hline,
-                        col,
-                        "",
-                        name,
-                        format!("x differs from its section's eta column (x = {})", sec.x),
-                    ));
-                }
-                if let Some(&zl) = sec.heights.last() {
-                    if z <= zl {
-                        return Err(syntax(
-                            hline,
-                            col,
-                            "",
-                            name,
-                            format!("heights must increase within a section (previous z = {zl})"),
-                        ));
-                    }
-                }
-                if z < -depth {
-                    return Err(syntax(
-                        hline,
-                        col,
-                        "",
-                        name,
-                        format!("height below the bed (depth {depth} m)"),
-                    ));
-                }
-                sec.heights.push(z);
-            }
-        }
-        match sections.last() {
-            None => return Err(syntax(hline, names.len(), "", header, "no section columns after 't'")),
-            Some(s) if s.heights.len() < 3 => {
-                return Err(syntax(hline, names.len(), "", names[names.len() - 1], format!(
-                    "section x = {} has {} velocity heights; at least 3 are needed for the parabolic fit",
-                    s.x, s.heights.len()
-                )))
-            }
-            _ => {}
-        }
-        let mut times: Vec<f64> = Vec::new();
-        let mut row = Vec::with_capacity(names.len());
-        for (line, text) in lines {
-            row.clear();
-            let fields: Vec<&str> = text.split(',').map(str::trim).collect();
-            if fields.len() != names.len() {
-                let (col, value) = if fields.len() > names.len() {
-                    (names.len() + 1, fields[names.len()])
-                } else {
-                    (fields.len(), fields[fields.len() - 1])
-                };
-                return Err(syntax(
-                    line,
-                    col,
-                    names.get(col - 1).copied().unwrap_or(""),
-                    value,
-                    format!("{} fields, the header has {}", fields.len(), names.len()),
-                ));
-            }
-            for (c, f) in fields.iter().enumerate() {
-                match f.parse::<f64>() {
-                    Ok(v) if v.is_finite() => row.push(v),
-                    _ => return Err(syntax(line, c + 1, names[c], f, "not a finite number")),
-                }
-            }
-            if let Some(&tl) = times.last() {
-                if row[0] <= tl {
-                    return Err(syntax(
-                        line,
-                        1,
-                        "t",
-                        fields[0],
-                        format!("time must increase (previous t = {tl})"),
-                    ));
-                }
-            }
-            times.push(row[0]);
-            let mut c = 1;
-            for sec in &mut sections {
-                sec.eta.push(row[c]);
-                c += 1;
-                for _ in 0..sec.heights.len() {
-                    sec.u.push(row[c]);
-                    c += 1;
-                }
-            }
-        }
+        let mut sections = parse_header(hline, header, &names, depth)?;
+        let times = read_rows(lines, &names, &mut sections)?;
         if times.is_empty() {
             return Err(syntax(
                 hline + 1,

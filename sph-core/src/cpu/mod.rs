@@ -210,6 +210,10 @@ impl Compute for Cpu {
         &self.grid
     }
 
+    fn reset(&mut self, model: &Model) {
+        *self = Cpu::new(model);
+    }
+
     fn bytes_per_particle(&self, n: usize) -> f64 {
         let per = 24 + 12 + 4 + 1 + 4 // state arrays
             + 24 + 12 + 4 // predictor copies

@@ -60,7 +60,6 @@ pub(super) fn regenerate(
     grid: Option<&Grid>,
     dt: f64,
 ) {
-    let t = state.time;
     let p = &state.particles;
     let open = &mut state.open;
     // Checkpoints written before the per-zone books have none.
@@ -70,132 +69,206 @@ pub(super) fn regenerate(
     let deficit_now = b.initial as f64 - b.expected(state.removed_out_of_domain) as f64;
     let mut points: Vec<Point> = vec![];
     for (zi, zone) in ob.zones.iter().enumerate() {
-        let rows = &ob.rows[zi];
         let extra = zone.level_control.map_or(0.0, |c| {
             let d = &mut open.deficit[zi];
             *d += (deficit_now - *d) * (dt / c.filter).min(1.0);
             zone.sign * c.current(*d, model.dp.powi(model.dim.n() as i32))
         });
-        let levels = column_levels(zone, model, grid, p, rows, t);
-        // The radiating outflow is one speed for the whole plane: read once per zone.
-        let outflow = match zone.velocity {
-            VelocityRule::Radiating {
-                mean,
-                ramp,
-                gain,
-                level,
-            } => {
-                let eta = grid
-                    .and_then(|_| super::radiating::surface(zone, model, p))
-                    .unwrap_or(level);
-                mean * super::ramp_factor(ramp, t) + gain * (eta - level)
-            }
-            _ => f64::NAN,
+        let rows = Rows {
+            zi,
+            zone,
+            model,
+            grid,
+            p,
+            t: state.time,
+            dt,
+            extra,
+            outflow: radiating_outflow(zone, model, grid, p, state.time),
+            base: open.buffer_base + ob.id_offset[zi],
         };
-        let base = open.buffer_base + ob.id_offset[zi];
-        // One row's points; `ri` its index, `s` its phase.
-        let make_row = |ri: usize, s: &mut f64, row: [f64; 2], col_level: f64| {
-            let mut out = vec![];
-            let sampled = match (zone.velocity, grid) {
-                (VelocityRule::ZeroGradient, Some(g)) => {
-                    let inside = zone.point(row, 2.0 * model.h);
-                    Some(sample_point(model, g, p, inside).velocity)
-                }
-                (VelocityRule::ZeroGradient, None) => Some([0.0; 3]),
-                (VelocityRule::Radiating { .. }, _) => {
-                    let mut v = [0.0; 3];
-                    v[zone.axis] = -zone.sign * outflow;
-                    Some(v)
-                }
-                (VelocityRule::Imposed, _) => None,
-            };
-            let velocity = |x: [f64; 3], at: f64| {
-                sampled.unwrap_or_else(|| {
-                    let mut v = zone.inflow.velocity(at, x[0], x[1], x[2]);
-                    v[zone.axis] += extra;
-                    v
-                })
-            };
-            let level = |x: [f64; 3]| match zone.level {
-                LevelRule::Imposed => zone.inflow.elevation(t, x[0], x[1]),
-                LevelRule::Free => col_level,
-            };
-            let mut born = [0.0f64; 4];
-            let mut n_born = 0;
-            if dt > 0.0 {
-                // The row moves with the normal velocity at the plane, mid-step.
-                let un = velocity(zone.point(row, 0.0), t - 0.5 * dt)[zone.axis] * zone.sign;
-                *s += un * dt;
-                while *s >= model.dp {
-                    *s -= model.dp;
-                    if n_born < born.len() {
-                        born[n_born] = *s;
-                        n_born += 1;
-                    }
-                }
-                while *s < 0.0 {
-                    *s += model.dp;
-                }
-            }
-            let put = |out: &mut Vec<Point>, d: f64, id: Option<u32>| {
-                let x = zone.point(row, d);
-                let lv = level(x);
-                // A buffer point exists only under the imposed surface.
-                if x[2] >= lv {
-                    return;
-                }
-                let v = velocity(x, t);
-                out.push(Point {
-                    zone: zi,
-                    x,
-                    mirror: zone.point(row, d.abs()),
-                    v: [v[0] as f32, v[1] as f32, v[2] as f32],
-                    level: lv,
-                    id,
-                });
-            };
-            for k in 0..zone.layers {
-                let d = *s - (k + 1) as f64 * model.dp;
-                put(&mut out, d, Some(base + ri as u32 * zone.layers + k));
-            }
-            for &d in &born[..n_born] {
-                put(&mut out, d, None);
-            }
-            out
-        };
-        let phase = &mut open.phase[zi];
-        let shared = laterally_shared(zone, model, rows, phase);
+        points.extend(rows.points(&ob.rows[zi], &mut open.phase[zi]));
+    }
+    let rho = densities(ob, model, grid, p, &points);
+    let removed = remove_crossed(ob, model, &mut state.particles);
+    put_down(state, &points, rho, &removed);
+}
+
+/// The radiating outflow's speed, one for the whole plane (NaN for other velocity rules).
+fn radiating_outflow(
+    zone: &Zone,
+    model: &Model,
+    grid: Option<&Grid>,
+    p: &Particles,
+    t: f64,
+) -> f64 {
+    match zone.velocity {
+        VelocityRule::Radiating {
+            mean,
+            ramp,
+            gain,
+            level,
+        } => {
+            let eta = grid
+                .and_then(|_| super::radiating::surface(zone, model, p))
+                .unwrap_or(level);
+            mean * super::ramp_factor(ramp, t) + gain * (eta - level)
+        }
+        _ => f64::NAN,
+    }
+}
+
+/// One zone's rows at time t after a step of dt: what each row's points need.
+struct Rows<'a> {
+    zi: usize,
+    zone: &'a Zone,
+    model: &'a Model,
+    grid: Option<&'a Grid>,
+    p: &'a Particles,
+    t: f64,
+    dt: f64,
+    /// The level control's extra normal velocity (m/s).
+    extra: f64,
+    outflow: f64,
+    /// The id of the zone's first buffer point.
+    base: u32,
+}
+
+impl Rows<'_> {
+    /// Every row's points in row order, advancing each row's phase.
+    fn points(&self, rows: &[[f64; 2]], phase: &mut [f64]) -> Vec<Point> {
+        let levels = column_levels(self.zone, self.model, self.grid, self.p, rows, self.t);
+        let shared = laterally_shared(self.zone, self.model, rows, phase);
         let n_eval = shared.unwrap_or(rows.len());
         let mut row_points: Vec<Vec<Point>> = phase[..n_eval]
             .par_iter_mut()
             .zip(rows[..n_eval].par_iter().zip(levels[..n_eval].par_iter()))
             .enumerate()
             .with_min_len(16)
-            .map(|(ri, (s, (&row, &col_level)))| make_row(ri, s, row, col_level))
+            .map(|(ri, (s, (&row, &col_level)))| self.row(ri, s, row, col_level))
             .collect();
         if let Some(nz) = shared {
-            let lat = zone.lateral_axis();
-            for ri in nz..rows.len() {
-                let src = ri % nz;
-                phase[ri] = phase[src];
-                let shift = (ri - src) as u32 * zone.layers;
-                let copies = row_points[src]
-                    .iter()
-                    .map(|q| {
-                        let mut c = q.clone();
-                        c.x[lat] = rows[ri][0];
-                        c.mirror[lat] = rows[ri][0];
-                        c.id = q.id.map(|id| id + shift);
-                        c
-                    })
-                    .collect();
-                row_points.push(copies);
+            self.copy_shared(rows, phase, nz, &mut row_points);
+        }
+        row_points.into_iter().flatten().collect()
+    }
+
+    /// The rows past the first lateral position, copied from it (see [`laterally_shared`]).
+    fn copy_shared(
+        &self,
+        rows: &[[f64; 2]],
+        phase: &mut [f64],
+        nz: usize,
+        row_points: &mut Vec<Vec<Point>>,
+    ) {
+        let lat = self.zone.lateral_axis();
+        for ri in nz..rows.len() {
+            let src = ri % nz;
+            phase[ri] = phase[src];
+            let shift = (ri - src) as u32 * self.zone.layers;
+            let copies = row_points[src]
+                .iter()
+                .map(|q| {
+                    let mut c = q.clone();
+                    c.x[lat] = rows[ri][0];
+                    c.mirror[lat] = rows[ri][0];
+                    c.id = q.id.map(|id| id + shift);
+                    c
+                })
+                .collect();
+            row_points.push(copies);
+        }
+    }
+
+    /// The velocity the zone's rule gives everywhere in a row, if it is one for the row.
+    fn sampled_velocity(&self, row: [f64; 2]) -> Option<[f64; 3]> {
+        let (zone, model) = (self.zone, self.model);
+        match (zone.velocity, self.grid) {
+            (VelocityRule::ZeroGradient, Some(g)) => {
+                let inside = zone.point(row, 2.0 * model.h);
+                Some(sample_point(model, g, self.p, inside).velocity)
+            }
+            (VelocityRule::ZeroGradient, None) => Some([0.0; 3]),
+            (VelocityRule::Radiating { .. }, _) => {
+                let mut v = [0.0; 3];
+                v[zone.axis] = -zone.sign * self.outflow;
+                Some(v)
+            }
+            (VelocityRule::Imposed, _) => None,
+        }
+    }
+
+    /// One row's points; `ri` its index, `s` its phase (advanced by the step).
+    fn row(&self, ri: usize, s: &mut f64, row: [f64; 2], col_level: f64) -> Vec<Point> {
+        let (zone, model, t, dt) = (self.zone, self.model, self.t, self.dt);
+        let mut out = vec![];
+        let sampled = self.sampled_velocity(row);
+        let velocity = |x: [f64; 3], at: f64| {
+            sampled.unwrap_or_else(|| {
+                let mut v = zone.inflow.velocity(at, x[0], x[1], x[2]);
+                v[zone.axis] += self.extra;
+                v
+            })
+        };
+        let level = |x: [f64; 3]| match zone.level {
+            LevelRule::Imposed => zone.inflow.elevation(t, x[0], x[1]),
+            LevelRule::Free => col_level,
+        };
+        let mut born = [0.0f64; 4];
+        let mut n_born = 0;
+        if dt > 0.0 {
+            // The row moves with the normal velocity at the plane, mid-step.
+            let un = velocity(zone.point(row, 0.0), t - 0.5 * dt)[zone.axis] * zone.sign;
+            *s += un * dt;
+            while *s >= model.dp {
+                *s -= model.dp;
+                if n_born < born.len() {
+                    born[n_born] = *s;
+                    n_born += 1;
+                }
+            }
+            while *s < 0.0 {
+                *s += model.dp;
             }
         }
-        points.extend(row_points.into_iter().flatten());
+        let put = |out: &mut Vec<Point>, d: f64, id: Option<u32>| {
+            let x = zone.point(row, d);
+            let lv = level(x);
+            // A buffer point exists only under the imposed surface.
+            if x[2] >= lv {
+                return;
+            }
+            let v = velocity(x, t);
+            out.push(Point {
+                zone: self.zi,
+                x,
+                mirror: zone.point(row, d.abs()),
+                v: [v[0] as f32, v[1] as f32, v[2] as f32],
+                level: lv,
+                id,
+            });
+        };
+        for k in 0..zone.layers {
+            let d = *s - (k + 1) as f64 * model.dp;
+            put(&mut out, d, Some(self.base + ri as u32 * zone.layers + k));
+        }
+        for &d in &born[..n_born] {
+            put(&mut out, d, None);
+        }
+        out
     }
+}
+
+/// Each point's density: hydrostatic under its level, or extrapolated from the fluid where
+/// the zone says so.
+fn densities(
+    ob: &OpenBoundaries,
+    model: &Model,
+    grid: Option<&Grid>,
+    p: &Particles,
+    points: &[Point],
+) -> Vec<f32> {
     let rho0 = model.rho0();
-    let rho: Vec<f32> = points
+    points
         .par_iter()
         .with_min_len(64)
         .map(|q| {
@@ -209,11 +282,15 @@ pub(super) fn regenerate(
             };
             r as f32
         })
-        .collect();
-    let removed = remove_crossed(ob, model, &mut state.particles);
+        .collect()
+}
+
+/// Books the removed fluid and puts the points down: buffer particles, and new fluid with
+/// fresh ids.
+fn put_down(state: &mut State, points: &[Point], rho: Vec<f32>, removed: &[u64]) {
     let p = &mut state.particles;
     let open = &mut state.open;
-    for (book, n) in open.per_zone.iter_mut().zip(&removed) {
+    for (book, n) in open.per_zone.iter_mut().zip(removed) {
         book[1] += n;
         open.balance.removed += n;
     }
