@@ -34,13 +34,24 @@ impl Built {
     }
 }
 
-/// Resolves the scene at `dp` (the scene's own when None).
+/// Resolves the scene at `dp` (the scene's own when None); refuses, before building, a
+/// scene whose run would not fit in the memory available.
 pub fn build(scene: &Scene, dp: Option<f64>) -> Result<Built, SceneError> {
+    build_within(scene, dp, None)
+}
+
+/// [`build`] with a memory limit in bytes (None: the memory available).
+pub fn build_within(
+    scene: &Scene,
+    dp: Option<f64>,
+    max_memory: Option<f64>,
+) -> Result<Built, SceneError> {
     let mut scene = scene.clone();
     if let Some(dp) = dp {
         scene.dp = dp;
         crate::validate::validate(&scene)?;
     }
+    crate::estimate::Estimate::of(&scene).admit(max_memory)?;
     let dp = scene.dp;
     let g = geometry::generate(&scene, dp);
     if g.fluid.is_empty() {
@@ -84,10 +95,7 @@ fn model(scene: &Scene, g: &Generated) -> Model {
     let dp = scene.dp;
     let dim = if scene.dim == 2 { Dim::Two } else { Dim::Three };
     let ph = &scene.physics;
-    let h = match ph.h_over_dp {
-        Some(r) => r * dp,
-        None => ph.coefh * (dim.n() as f64).sqrt() * dp,
-    };
+    let h = ph.smoothing_length(scene.dim, dp);
     let c0 = ph.sound_speed(Built::fluid_height(g, dp));
     let eos = match ph.eos {
         EosKind::Linear => Eos::Linear { rho0: ph.rho0, c0 },

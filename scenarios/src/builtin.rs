@@ -83,6 +83,18 @@ pub fn get(name: &str) -> Option<&'static str> {
     SCENES.iter().find(|s| s.0 == name).map(|s| s.1)
 }
 
+/// The scene re-resolved at `dp` (checked again), or as it is.
+pub fn at_dp(
+    mut scene: crate::scene::Scene,
+    dp: Option<f64>,
+) -> Result<crate::scene::Scene, crate::validate::SceneError> {
+    if let Some(dp) = dp {
+        scene.dp = dp;
+        crate::validate::validate(&scene)?;
+    }
+    Ok(scene)
+}
+
 /// A scene argument: a file path, or the name of a built-in scene.
 pub fn resolve(arg: &str) -> Result<crate::scene::Scene, crate::validate::SceneError> {
     let path = std::path::Path::new(arg);

@@ -1,6 +1,67 @@
 //! `spindrift check`: what a scene will cost, without running it.
 
 use crate::build::Built;
+use crate::estimate::Estimate;
+use crate::scene::{FluidBlock, Scene};
+
+/// Scenes above this many particles (by the estimate) are reported from the estimate alone:
+/// building them to count takes longer than a check should (about a second per 2e6).
+pub const BUILD_TO_COUNT: u128 = 2_000_000;
+
+/// The report of a scene too large to build for a check: counts and memory from the
+/// geometry, h, c0 and the first dt from the physics.
+pub fn report_estimate(scene: &Scene, e: &Estimate, threads: usize) -> String {
+    let (ph, dp, dim) = (&scene.physics, scene.dp, scene.dim);
+    let h = ph.smoothing_length(dim, dp);
+    let (lo, hi) = scene
+        .fluid
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |a, b| {
+            let FluidBlock::Box { min, max } = b;
+            (a.0.min(min[2]), a.1.max(max[2]))
+        });
+    let c0 = ph.sound_speed(hi - lo);
+    let dt = ph.cfl * h / c0;
+    let steps = (scene.end_time / dt).ceil();
+    let n = e.particles as f64;
+    let per_thread = if dim == 2 {
+        PARTICLE_STEPS_PER_S_PER_THREAD_2D
+    } else {
+        PARTICLE_STEPS_PER_S_PER_THREAD_3D
+    };
+    let mut s = String::new();
+    s += &format!("scene: {}\n", scene.name);
+    s += &format!("dim: {dim}\n");
+    s += &format!("dp: {dp} m\n");
+    s += &format!("h: {h:.6} m ({:.3} dp)\n", h / dp);
+    s += &format!("c0: {c0:.3} m/s\n");
+    s += &estimate_lines(e);
+    s += &format!("first_dt: {dt:.4e} s\n");
+    s += &format!("end_time: {} s\n", scene.end_time);
+    s += &format!("steps_estimate: {steps:.0} (at the first dt; impacts shorten dt)\n");
+    s += &format!("memory_estimate: {}\n", crate::estimate::bytes(e.bytes));
+    let secs = steps * n / (per_thread * threads.max(1) as f64);
+    s += &format!("runtime_estimate: {secs:.3e} s on {threads} threads\n");
+    s += &format!(
+        "note: counted from the geometry (above {BUILD_TO_COUNT} particles the scene is not built \
+         for a check; fluid inside obstacles is included)\n"
+    );
+    s
+}
+
+/// Each item's particles by the estimate, and the total.
+fn estimate_lines(e: &Estimate) -> String {
+    let mut s = String::new();
+    for p in &e.parts {
+        s += &format!(
+            "estimate_{}: {:.4e} particles\n",
+            p.field, p.particles as f64
+        );
+    }
+    s += &format!("particles_estimate: {:.4e}\n", e.particles as f64);
+    s += &format!("grid_cells_estimate: {:.4e}\n", e.cells);
+    s
+}
 
 /// Throughput used for the runtime estimate: the 2-D and 3-D `spindrift bench` medians per
 /// thread on the development machine (docs/performance.md); an estimate, not a promise.

@@ -129,6 +129,12 @@ impl Physics {
 
     /// c0 (m/s): the given one, else coefsound √(g h_ref), with `fluid_height` standing in
     /// for an absent h_ref.
+    /// h: `h_over_dp` dp, or coefh √dim dp (DualSPHysics's rule).
+    pub fn smoothing_length(&self, dim: u32, dp: f64) -> f64 {
+        self.h_over_dp
+            .map_or(self.coefh * (dim as f64).sqrt() * dp, |r| r * dp)
+    }
+
     pub fn sound_speed(&self, fluid_height: f64) -> f64 {
         self.c0.unwrap_or_else(|| {
             self.coefsound * (self.g_abs() * self.h_ref.unwrap_or(fluid_height)).sqrt()

@@ -56,6 +56,24 @@ pub fn spacing(s: &str) -> Result<f64, String> {
     }
 }
 
+/// `--max-memory`: bytes, or a number with K, M, G or T (powers of 1024).
+pub fn memory(s: &str) -> Result<f64, String> {
+    let t = s.trim();
+    let (num, mult) = match t.chars().last() {
+        Some(c @ ('K' | 'M' | 'G' | 'T' | 'k' | 'm' | 'g' | 't')) => {
+            let p = "KMGT".find(c.to_ascii_uppercase()).unwrap() as i32 + 1;
+            (&t[..t.len() - 1], 1024f64.powi(p))
+        }
+        _ => (t, 1.0),
+    };
+    match num.parse::<f64>() {
+        Ok(v) if v > 0.0 && v.is_finite() => Ok(v * mult),
+        _ => Err(format!(
+            "{s:?} is not a memory size: bytes, or a number with K, M, G or T"
+        )),
+    }
+}
+
 #[derive(Args, Default)]
 pub struct RunArgs {
     pub scene: Option<String>,
@@ -77,6 +95,10 @@ pub struct RunArgs {
     /// Write no VTK particle files.
     #[arg(long)]
     pub no_vtk: bool,
+    /// Refuse the scene if its run needs more memory than this (bytes, or with K, M, G, T;
+    /// default: the memory available).
+    #[arg(long, value_parser = memory)]
+    pub max_memory: Option<f64>,
 }
 
 #[derive(Args)]
@@ -84,6 +106,10 @@ pub struct CheckArgs {
     pub scene: String,
     #[arg(long, value_parser = spacing)]
     pub dp: Option<f64>,
+    /// Refuse the scene if its run needs more memory than this (bytes, or with K, M, G, T;
+    /// default: the memory available).
+    #[arg(long, value_parser = memory)]
+    pub max_memory: Option<f64>,
     #[arg(long)]
     pub threads: Option<usize>,
 }

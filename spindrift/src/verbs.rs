@@ -5,7 +5,8 @@
 use crate::args::{
     BenchArgs, CheckArgs, CompareArgs, CylinderArgs, FocusArgs, ResolutionArgs, RunArgs,
 };
-use scenarios::{bench, build, builtin, check, checkpoint, progress::Progress, runner};
+use scenarios::estimate::Estimate;
+use scenarios::{bench, bodies, build, builtin, check, checkpoint, progress::Progress, runner};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use studies::{body_plot::ForcePlots, compare, compare_pair, compare_waves};
@@ -19,7 +20,8 @@ pub fn run(a: RunArgs) -> ExitCode {
         }
     } else {
         let name = a.scene.unwrap_or_else(|| builtin::DEFAULT.to_string());
-        let b = match builtin::resolve(&name).and_then(|s| build::build(&s, a.dp)) {
+        let scene = builtin::resolve(&name);
+        let b = match scene.and_then(|s| build::build_within(&s, a.dp, a.max_memory)) {
             Ok(b) => b,
             Err(e) => return fail(2, &e.to_string()),
         };
@@ -71,13 +73,26 @@ pub fn run(a: RunArgs) -> ExitCode {
 
 pub fn check(a: CheckArgs) -> ExitCode {
     threads(a.threads);
+    let n = rayon::current_num_threads();
+    let scene = match builtin::resolve(&a.scene).and_then(|s| builtin::at_dp(s, a.dp)) {
+        Ok(s) => s,
+        Err(e) => return fail(2, &e.to_string()),
+    };
+    // The estimate first: it answers at once, and a scene that cannot fit is never built.
+    let e = Estimate::of(&scene);
+    if let Err(err) = e.admit(a.max_memory) {
+        print!("{}", check::report_estimate(&scene, &e, n));
+        return fail(2, &err.to_string());
+    }
+    if e.particles > check::BUILD_TO_COUNT {
+        print!("{}", check::report_estimate(&scene, &e, n));
+        return ExitCode::SUCCESS;
+    }
     // The body graph too: a joint's own parameters are checked when it is built.
-    let built = builtin::resolve(&a.scene)
-        .and_then(|s| build::build(&s, a.dp))
-        .and_then(|b| scenarios::bodies::coupler(&b).map(|_| b));
+    let built = build::build(&scene, None).and_then(|b| bodies::coupler(&b).map(|_| b));
     match built {
         Ok(b) => {
-            print!("{}", check::report(&b, rayon::current_num_threads()));
+            print!("{}", check::report(&b, n));
             ExitCode::SUCCESS
         }
         Err(e) => fail(2, &e.to_string()),

@@ -216,3 +216,47 @@ fn resolution_study_writes_its_table_and_plot() {
         "{err}"
     );
 }
+
+/// A 1.0001 m cube of water at dp = 1.0001e-5 m: 1e15 particles, some 1.5e17 bytes.
+const HUGE: &str = r#"{"format": 1, "name": "huge", "dim": 3, "dp": 1.0001e-5, "end_time": 1,
+  "fluid": [{"box": {"min": [0, 0, 0], "max": [1.0001, 1.0001, 1.0001]}}],
+  "walls": [{"tank": {"min": [0, 0, 0], "max": [1.0001, 1.0001, 2.0002], "layers": 5}}]}"#;
+
+/// `check` answers within a second from the geometry and refuses what cannot fit, naming the
+/// largest block; `run` refuses it before allocating and writes nothing; `--max-memory`
+/// refuses a small scene the same way.
+#[test]
+fn a_scene_that_cannot_fit_is_counted_at_once_and_refused() {
+    let d = tmp("huge");
+    let scene = d.join("huge.json");
+    std::fs::write(&scene, HUGE).unwrap();
+    let t0 = std::time::Instant::now();
+    let o = exe().arg("check").arg(&scene).output().unwrap();
+    let took = t0.elapsed().as_secs_f64();
+    let (out, err) = (
+        String::from_utf8_lossy(&o.stdout),
+        String::from_utf8_lossy(&o.stderr),
+    );
+    assert_eq!(o.status.code(), Some(2), "{out}{err}");
+    assert!(took < 1.0, "check took {took} s");
+    assert!(
+        out.contains("estimate_fluid[0]: 1.0000e15 particles"),
+        "{out}"
+    );
+    assert!(
+        err.contains("fluid[0]") && err.contains("fits in memory"),
+        "{err}"
+    );
+    let run_dir = d.join("run");
+    let o = run_scene(&scene, &run_dir);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("fluid[0]"));
+    assert!(!run_dir.exists(), "nothing written");
+    let small = exe()
+        .args(["check", "dambreak-2d", "--max-memory", "64K"])
+        .output()
+        .unwrap();
+    assert_eq!(small.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&small.stderr);
+    assert!(err.contains("--max-memory limit"), "{err}");
+}

@@ -15,6 +15,14 @@ use crate::particles::{Kind, Particles};
 use crate::state::State;
 use rayon::prelude::*;
 
+/// Bytes per particle of the state and the CPU backend's buffers (the grid's cell table
+/// aside: 4 bytes per cell).
+pub const BYTES_PER_PARTICLE: usize = 24 + 12 + 4 + 1 + 4 // state arrays
+    + 24 + 12 + 4 // start-of-step copies
+    + std::mem::size_of::<Deriv>() + 4 // derivatives, pressure
+    + std::mem::size_of::<Packed>() // packed neighbour data
+    + 4 + 4; // cell index, permutation
+
 /// Every buffer a step needs, kept between steps so the loop never allocates.
 #[derive(Clone, Debug, Default)]
 pub struct Cpu {
@@ -215,13 +223,8 @@ impl Compute for Cpu {
     }
 
     fn bytes_per_particle(&self, n: usize) -> f64 {
-        let per = 24 + 12 + 4 + 1 + 4 // state arrays
-            + 24 + 12 + 4 // predictor copies
-            + std::mem::size_of::<Deriv>() + 4 // derivatives, pressure
-            + std::mem::size_of::<Packed>() // packed neighbour data
-            + 4 + 4; // cell index, permutation
         let fixed = self.grid.start.len() * 4;
-        per as f64 + fixed as f64 / n.max(1) as f64
+        BYTES_PER_PARTICLE as f64 + fixed as f64 / n.max(1) as f64
     }
 }
 
