@@ -1,12 +1,16 @@
 //! Checkpoints: a `State` plus the output counters, in a small self-describing binary file
-//! (a JSON header, then the raw little-endian particle arrays), so a restart is bit-exact.
+//! (a JSON header, then the raw little-endian particle arrays), so a restart is bit-exact. The
+//! file ends with a CRC-32 of everything before it: a damaged file (a flipped byte anywhere, a
+//! truncation) is refused, and a resume falls back to the older checkpoint kept beside it.
 
 use coupling::CouplerState;
 use serde::{Deserialize, Serialize};
 use sph_core::{Kind, OpenState, Particles, State};
 use std::path::{Path, PathBuf};
 
-const MAGIC: &[u8; 8] = b"SPDRCKP1";
+/// Format 2 ends with the checksum; format 1 (no checksum) is still read.
+const MAGIC: &[u8; 8] = b"SPDRCKP2";
+const MAGIC_V1: &[u8; 8] = b"SPDRCKP1";
 
 /// Where the output schedule stood when the checkpoint was taken.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
@@ -19,6 +23,10 @@ pub struct Counters {
     /// Absent (0) in checkpoints written before it.
     #[serde(default)]
     pub wall_ms: u64,
+    /// Gauge samples taken (rows in each gauge and body file); absent (0) in checkpoints
+    /// written before it.
+    #[serde(default)]
+    pub samples: u64,
 }
 
 #[derive(Serialize, Deserialize)]
@@ -44,6 +52,9 @@ pub struct Saved {
     pub state: State,
     pub counters: Counters,
     pub bodies: Option<CouplerState>,
+    /// What resuming from it had to say (an older checkpoint used because the newest was
+    /// damaged), for the log and `summary.json`.
+    pub notes: Vec<String>,
 }
 
 pub fn encode(state: &State, counters: Counters, bodies: Option<CouplerState>) -> Vec<u8> {
@@ -78,14 +89,29 @@ pub fn encode(state: &State, counters: Counters, bodies: Option<CouplerState>) -
     p.kind.iter().for_each(|k| out.push(*k as u8));
     p.id.iter()
         .for_each(|i| out.extend_from_slice(&i.to_le_bytes()));
+    let crc = crc32fast::hash(&out);
+    out.extend_from_slice(&crc.to_le_bytes());
     out
 }
 
 pub fn decode(bytes: &[u8]) -> Result<Saved, String> {
     let bad = |what: &str| format!("checkpoint is damaged or not a Spindrift checkpoint ({what})");
-    if bytes.len() < 16 || &bytes[..8] != MAGIC {
+    if bytes.len() < 16 || (&bytes[..8] != MAGIC && &bytes[..8] != MAGIC_V1) {
         return Err(bad("magic"));
     }
+    let bytes = if &bytes[..8] == MAGIC {
+        let (data, tail) = bytes.split_at(bytes.len() - 4);
+        let stored = u32::from_le_bytes(tail.try_into().unwrap());
+        let computed = crc32fast::hash(data);
+        if stored != computed {
+            return Err(bad(&format!(
+                "checksum: stored {stored:08x}, computed {computed:08x}"
+            )));
+        }
+        data
+    } else {
+        bytes
+    };
     let hl = u64::from_le_bytes(bytes[8..16].try_into().unwrap()) as usize;
     let h: Header = serde_json::from_slice(bytes.get(16..16 + hl).ok_or_else(|| bad("header"))?)
         .map_err(|e| bad(&e.to_string()))?;
@@ -149,6 +175,7 @@ pub fn decode(bytes: &[u8]) -> Result<Saved, String> {
         state,
         counters: h.counters,
         bodies: h.bodies,
+        notes: vec![],
     })
 }
 
@@ -158,35 +185,65 @@ pub fn file_name(index: u64) -> String {
 
 /// The newest checkpoint in a run directory (by index), if any.
 pub fn latest(run_dir: &Path) -> Option<PathBuf> {
-    let dir = run_dir.join("checkpoints");
-    let mut best: Option<(u64, PathBuf)> = None;
-    for e in std::fs::read_dir(dir).ok()?.flatten() {
-        let name = e.file_name().to_string_lossy().to_string();
-        if let Some(i) = name
-            .strip_prefix("ckpt_")
-            .and_then(|s| s.strip_suffix(".bin"))
-            .and_then(|s| s.parse().ok())
-        {
-            if best.as_ref().is_none_or(|b| i > b.0) {
-                best = Some((i, e.path()));
+    newest_first(run_dir).into_iter().next()
+}
+
+/// The checkpoints of a run directory, newest (highest index) first.
+pub fn newest_first(run_dir: &Path) -> Vec<PathBuf> {
+    let Ok(dir) = std::fs::read_dir(run_dir.join("checkpoints")) else {
+        return vec![];
+    };
+    let mut found: Vec<(u64, PathBuf)> = dir
+        .flatten()
+        .filter_map(|e| {
+            let name = e.file_name().to_string_lossy().to_string();
+            let i = name
+                .strip_prefix("ckpt_")
+                .and_then(|s| s.strip_suffix(".bin"))
+                .and_then(|s| s.parse().ok())?;
+            Some((i, e.path()))
+        })
+        .collect();
+    found.sort_by_key(|f| std::cmp::Reverse(f.0));
+    found.into_iter().map(|f| f.1).collect()
+}
+
+/// The newest checkpoint of a run directory that reads back whole; each damaged newer one is
+/// named in the result's notes. Errors when none is good, naming each and why.
+pub fn newest_good(run_dir: &Path) -> Result<(PathBuf, Saved), String> {
+    let all = newest_first(run_dir);
+    if all.is_empty() {
+        let dir = run_dir.join("checkpoints");
+        return Err(format!("resume: no checkpoint in {}", dir.display()));
+    }
+    let mut damaged = vec![];
+    for ck in all {
+        let read = std::fs::read(&ck).map_err(|e| e.to_string());
+        match read.and_then(|b| decode(&b)) {
+            Ok(mut saved) => {
+                saved.notes = damaged
+                    .iter()
+                    .map(|d| format!("{d}; resumed from the older {}", ck.display()))
+                    .collect();
+                return Ok((ck, saved));
             }
+            Err(e) => damaged.push(format!("{}: {e}", ck.display())),
         }
     }
-    best.map(|b| b.1)
+    Err(format!(
+        "resume: no good checkpoint: {}",
+        damaged.join("; ")
+    ))
 }
 
 /// A run directory made ready to continue: its scene built again and its newest checkpoint.
 pub fn resume(run_dir: &Path) -> Result<(crate::build::Built, Saved), String> {
     let scene =
         crate::validate::load(&run_dir.join("scene.json")).map_err(|e| format!("resume: {e}"))?;
-    let ck = latest(run_dir).ok_or_else(|| {
-        format!(
-            "resume: no checkpoint in {}",
-            run_dir.join("checkpoints").display()
-        )
-    })?;
-    let bytes = std::fs::read(&ck).map_err(|e| format!("resume: {}: {e}", ck.display()))?;
-    let saved = decode(&bytes).map_err(|e| format!("resume: {}: {e}", ck.display()))?;
+    let (_, saved) = newest_good(run_dir)?;
+    for n in &saved.notes {
+        eprintln!("warning: {n}");
+    }
     let built = crate::build::build(&scene, None).map_err(|e| e.to_string())?;
     Ok((built, saved))
 }
@@ -220,6 +277,7 @@ mod tests {
             next_vtk: 2,
             next_checkpoint: 1,
             wall_ms: 12_345,
+            samples: 7,
         };
         let back = decode(&encode(&s, c, None)).unwrap();
         assert_eq!(back.state, s);
@@ -247,12 +305,57 @@ mod tests {
         let mut header: serde_json::Value = serde_json::from_slice(&bytes[16..16 + hl]).unwrap();
         header.as_object_mut().unwrap().remove("open");
         let h = serde_json::to_vec(&header).unwrap();
-        let mut old = MAGIC.to_vec();
+        // Format 1: no checksum at the end.
+        let mut old = MAGIC_V1.to_vec();
         old.extend_from_slice(&(h.len() as u64).to_le_bytes());
         old.extend_from_slice(&h);
-        old.extend_from_slice(&bytes[16 + hl..]);
+        old.extend_from_slice(&bytes[16 + hl..bytes.len() - 4]);
         let back = decode(&old).unwrap().state;
         assert_eq!(back.open, OpenState::default());
         assert_eq!(back.particles, s.particles);
+    }
+
+    /// A checkpoint of a built-in scene after a few steps, through the simulation.
+    fn checkpoint_of(name: &str, dp: f64) -> Vec<u8> {
+        let scene = crate::builtin::resolve(name).unwrap();
+        let mut b = crate::build::build(&scene, Some(dp)).unwrap();
+        let mut sim = crate::simulation::Simulation::of(&mut b).unwrap();
+        for _ in 0..3 {
+            sim.step().unwrap();
+        }
+        sim.checkpoint(Counters::default())
+    }
+
+    /// One byte flipped anywhere is caught: every byte of the header (with the body graph's
+    /// state and the open-boundary books), a spread of bytes over the particle arrays, and the
+    /// checksum itself; so is every truncation tried.
+    #[test]
+    fn a_flipped_byte_anywhere_is_caught() {
+        for (name, dp, key) in [
+            ("floating-box-2d", 0.02, "\"graph\""),
+            ("open-still-3d", 0.04, "\"phase\""),
+        ] {
+            let bytes = checkpoint_of(name, dp);
+            assert!(decode(&bytes).is_ok());
+            let hl = u64::from_le_bytes(bytes[8..16].try_into().unwrap()) as usize;
+            let header = String::from_utf8_lossy(&bytes[16..16 + hl]).to_string();
+            assert!(header.contains(key), "{name}: the header holds {key}");
+            let n = bytes.len();
+            let spots = (0..16 + hl).chain((16 + hl..n).step_by(53)).chain(n - 4..n);
+            let mut tried = 0;
+            for i in spots {
+                let mut b = bytes.clone();
+                b[i] ^= 0x5a;
+                let e = decode(&b)
+                    .err()
+                    .unwrap_or_else(|| panic!("{name}: byte {i} not caught"));
+                assert!(e.contains("damaged"), "{e}");
+                tried += 1;
+            }
+            for cut in [n - 1, n - 4, n / 2, 17] {
+                assert!(decode(&bytes[..cut]).is_err(), "{name}: cut at {cut}");
+            }
+            println!("{name}: {tried} flipped bytes of {n} caught");
+        }
     }
 }

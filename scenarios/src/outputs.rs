@@ -8,7 +8,7 @@ use crate::profiles::Recorder;
 use crate::scene::{Gauge, Scene};
 use crate::simulation::Simulation;
 use crate::vtk::Frame;
-use crate::writer::{Msg, Writer};
+use crate::writer::{Msg, ResumeAt, Writer};
 use coupling::{BodyRecord, Coupler};
 use std::path::Path;
 
@@ -73,7 +73,15 @@ impl Outputs {
         });
         let o = &scene.output;
         Ok(Outputs {
-            writer: Writer::start(out, &specs, &body_files, resume_at)?,
+            writer: Writer::start(
+                out,
+                &specs,
+                &body_files,
+                resume_at.map(|time| ResumeAt {
+                    time,
+                    samples: counters.samples,
+                }),
+            )?,
             gauges: scene.gauges.clone(),
             in_series,
             profiles: Recorder::for_scene(&scene.gauges, sim.model().dp),
@@ -94,6 +102,7 @@ impl Outputs {
         let t = sim.time();
         if t >= self.counters.next_gauge as f64 * gi - 1e-12 {
             self.sample(sim);
+            self.counters.samples += 1;
             self.counters.next_gauge = next(t, gi);
         }
         if self.vtk && vi > 0.0 && t >= self.counters.next_vtk as f64 * vi - 1e-12 {

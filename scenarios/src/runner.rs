@@ -71,6 +71,7 @@ pub fn run_observed(
 ) -> Result<RunResult, RunError> {
     let mut sim = Simulation::of(&mut built)?;
     let resumed = resume.is_some();
+    let notes = resume.as_ref().map_or(vec![], |s| s.notes.clone());
     let counters = match &resume {
         Some(saved) => {
             sim.restore(saved).map_err(RunError::Resume)?;
@@ -120,7 +121,8 @@ pub fn run_observed(
         out: &opts.out,
         records: &records,
     };
-    let warnings: Vec<String> = observers.iter_mut().flat_map(|o| o.ended(&ended)).collect();
+    let mut warnings = notes;
+    warnings.extend(observers.iter_mut().flat_map(|o| o.ended(&ended)));
     let summary = stats.summary(&built, &sim, &records, wall, warnings, instability.as_ref());
     std::fs::write(
         opts.out.join("summary.json"),

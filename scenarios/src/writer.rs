@@ -33,21 +33,59 @@ pub struct Writer {
     handle: Option<JoinHandle<std::io::Result<()>>>,
 }
 
-/// Keeps rows of a CSV whose time (first column) is at most `t`, for resuming.
-fn truncate_csv(path: &Path, t: f64) -> std::io::Result<()> {
+/// Where a resumed run takes its files up: the checkpoint's time and the gauge samples taken
+/// by then (0 in checkpoints from before the count: the rows are then kept by time).
+#[derive(Clone, Copy, Debug)]
+pub struct ResumeAt {
+    pub time: f64,
+    pub samples: u64,
+}
+
+/// Keeps the header and the rows of a CSV that the checkpoint had seen: the first `samples`
+/// whole rows. Counting, not comparing times, because a row's time is printed rounded and may
+/// read later than the checkpoint it preceded; a row cut short by a crash is never kept.
+fn truncate_csv(path: &Path, at: ResumeAt) -> std::io::Result<()> {
     let Ok(text) = std::fs::read_to_string(path) else {
         return Ok(());
     };
-    let kept: Vec<&str> = text
-        .lines()
-        .filter(|l| {
-            l.split(',')
-                .next()
-                .and_then(|v| v.parse::<f64>().ok())
-                .is_none_or(|v| v <= t)
-        })
-        .collect();
-    std::fs::write(path, kept.join("\n") + "\n")
+    let whole = text.split_inclusive('\n').filter(|l| l.ends_with('\n'));
+    let kept: String = if at.samples > 0 {
+        whole.take(1 + at.samples as usize).collect()
+    } else {
+        let t = at.time;
+        whole
+            .filter(|l| {
+                l.split(',')
+                    .next()
+                    .and_then(|v| v.parse::<f64>().ok())
+                    .is_none_or(|v| v <= t)
+            })
+            .collect()
+    };
+    std::fs::write(path, kept)
+}
+
+/// Writes `bytes` to `dir/name` whole or not at all: to a temporary file, synced to the disk,
+/// then renamed over the name (and the directory synced), so a crash or a full disk never
+/// leaves a half file under that name.
+fn write_synced(dir: &Path, name: &str, bytes: &[u8]) -> std::io::Result<()> {
+    let tmp = dir.join("partial.tmp");
+    let named = |e: std::io::Error, p: &Path| {
+        std::io::Error::new(e.kind(), format!("{}: {e}", p.display()))
+    };
+    let written = File::create(&tmp).and_then(|mut f| {
+        f.write_all(bytes)?;
+        f.sync_all()
+    });
+    if let Err(e) = written {
+        let _ = std::fs::remove_file(&tmp);
+        return Err(named(e, &dir.join(name)));
+    }
+    std::fs::rename(&tmp, dir.join(name)).map_err(|e| named(e, &dir.join(name)))?;
+    // The rename itself reaches the disk with the directory.
+    File::open(dir)
+        .and_then(|d| d.sync_all())
+        .map_err(|e| named(e, dir))
 }
 
 impl Writer {
@@ -56,7 +94,7 @@ impl Writer {
         dir: &Path,
         gauges: &[(String, &'static str)],
         bodies: &[(String, String)],
-        resume_at: Option<f64>,
+        resume_at: Option<ResumeAt>,
     ) -> std::io::Result<Self> {
         for sub in ["gauges", "vtk", "checkpoints"] {
             std::fs::create_dir_all(dir.join(sub))?;
@@ -66,8 +104,8 @@ impl Writer {
         }
         let open = |path: PathBuf, header: &str| -> std::io::Result<BufWriter<File>> {
             // A resumed run keeps a file it has; one it lacks (a new output) gets its header.
-            let f = if let (Some(t), true) = (resume_at, path.is_file()) {
-                truncate_csv(&path, t)?;
+            let f = if let (Some(at), true) = (resume_at, path.is_file()) {
+                truncate_csv(&path, at)?;
                 OpenOptions::new().append(true).create(true).open(&path)?
             } else {
                 let mut f = File::create(&path)?;
@@ -90,9 +128,9 @@ impl Writer {
         }
         let pvd = dir.join("vtk").join("particles.pvd");
         let mut frames = match resume_at {
-            Some(t) => vtk::read_pvd(&pvd)
+            Some(at) => vtk::read_pvd(&pvd)
                 .into_iter()
-                .filter(|f| f.0 <= t)
+                .filter(|f| f.0 <= at.time)
                 .collect(),
             None => vec![],
         };
@@ -127,11 +165,8 @@ impl Writer {
                         for f in files.iter_mut().chain(body_files.iter_mut()) {
                             f.flush()?;
                         }
-                        // Write then rename, so a crash never leaves a half checkpoint.
                         let cdir = dir.join("checkpoints");
-                        let tmp = cdir.join("partial.tmp");
-                        std::fs::write(&tmp, &bytes)?;
-                        std::fs::rename(&tmp, cdir.join(crate::checkpoint::file_name(index)))?;
+                        write_synced(&cdir, &crate::checkpoint::file_name(index), &bytes)?;
                         if index >= 2 {
                             let _ = std::fs::remove_file(
                                 cdir.join(crate::checkpoint::file_name(index - 2)),

@@ -112,9 +112,7 @@ pub fn run_case(flume: &Flume, out: &Path, progress: bool) -> Result<CaseResult,
     if !finished {
         let built = build(&scene, None).map_err(|e| e.to_string())?;
         let resume = if same_scene {
-            scenarios::checkpoint::latest(&dir)
-                .and_then(|p| std::fs::read(p).ok())
-                .and_then(|b| scenarios::checkpoint::decode(&b).ok())
+            scenarios::checkpoint::newest_good(&dir).ok().map(|g| g.1)
         } else {
             None
         };
