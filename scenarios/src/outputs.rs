@@ -34,6 +34,8 @@ pub struct Outputs {
     intervals: [f64; 3],
     vtk: bool,
     pub counters: Counters,
+    /// The writer thread stopped on an error (a full disk): the run should stop.
+    stopped: bool,
 }
 
 impl Outputs {
@@ -92,6 +94,7 @@ impl Outputs {
             intervals: [o.gauge_interval, o.vtk_interval, o.checkpoint_interval],
             vtk,
             counters,
+            stopped: false,
         })
     }
 
@@ -110,7 +113,7 @@ impl Outputs {
             self.counters.next_vtk = next(t, vi);
             sim.read_back();
             let frame = Frame::capture(sim.model(), sim.state());
-            self.writer.send(Msg::Vtk { index, frame });
+            self.send(Msg::Vtk { index, frame });
         }
         let due = ci > 0.0 && t >= self.counters.next_checkpoint as f64 * ci - 1e-12 && t > 0.0;
         if due || force_checkpoint {
@@ -118,6 +121,15 @@ impl Outputs {
             self.counters.next_checkpoint = if ci > 0.0 { next(t, ci) } else { index + 1 };
             self.checkpoint(sim, index, wall_ms);
         }
+    }
+
+    /// True once the writer has stopped on an error; [`Outputs::finish`] returns it.
+    pub fn stopped(&self) -> bool {
+        self.stopped
+    }
+
+    fn send(&mut self, msg: Msg) {
+        self.stopped |= !self.writer.send(msg);
     }
 
     /// The last good state of a run that stopped on an instability.
@@ -129,7 +141,7 @@ impl Outputs {
     fn checkpoint(&mut self, sim: &mut Simulation, index: u64, wall_ms: u64) {
         self.counters.wall_ms = wall_ms;
         let bytes = sim.checkpoint(self.counters);
-        self.writer.send(Msg::Checkpoint { index, bytes });
+        self.send(Msg::Checkpoint { index, bytes });
     }
 
     /// The body records, every gauge and the profiles at the simulation's time.
@@ -147,7 +159,7 @@ impl Outputs {
                     BodyOutput::Bands(_, forces) => coupling::bands_row(time, forces),
                 }));
             }
-            self.writer.send(Msg::Bodies { rows });
+            self.send(Msg::Bodies { rows });
         }
         let v = sim.view();
         let all: Vec<Vec<f64>> = self
@@ -167,7 +179,7 @@ impl Outputs {
         for (s, r) in self.records.gauges.iter_mut().zip(&rows) {
             s.1.push((time, r.clone()));
         }
-        self.writer.send(Msg::Gauges { time, rows });
+        self.send(Msg::Gauges { time, rows });
     }
 
     /// Closes the files (waiting for the writer) and writes the profiles.

@@ -106,6 +106,10 @@ pub fn run_observed(
         }
         let last = sim.time() >= end - 1e-12;
         outputs.emit(&mut sim, last, stats.wall_ms());
+        if outputs.stopped() {
+            // The writer's error (a full disk, say) ends the run; `finish` returns it.
+            break;
+        }
         let so_far = stats.progressed();
         for o in observers.iter_mut() {
             o.stepped(&sim, &so_far);

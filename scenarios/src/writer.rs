@@ -65,6 +65,73 @@ fn truncate_csv(path: &Path, at: ResumeAt) -> std::io::Result<()> {
     std::fs::write(path, kept)
 }
 
+/// A record file and where it is, to name it in errors.
+type Csv = (PathBuf, BufWriter<File>);
+
+/// An I/O error with the path it happened at.
+fn named(e: std::io::Error, path: &Path) -> std::io::Error {
+    std::io::Error::new(e.kind(), format!("{}: {e}", path.display()))
+}
+
+/// What the writer thread holds: the open record files and the VTK series.
+struct Files {
+    dir: PathBuf,
+    gauges: Vec<Csv>,
+    bodies: Vec<Csv>,
+    pvd: PathBuf,
+    frames: Vec<(f64, String)>,
+}
+
+impl Files {
+    fn take(&mut self, msg: Msg) -> std::io::Result<()> {
+        match msg {
+            Msg::Gauges { time, rows } => {
+                for ((path, f), row) in self.gauges.iter_mut().zip(rows) {
+                    let line = (|| {
+                        write!(f, "{time:.6}")?;
+                        for v in row {
+                            write!(f, ",{v:.6e}")?;
+                        }
+                        writeln!(f)
+                    })();
+                    line.map_err(|e| named(e, path))?;
+                }
+            }
+            Msg::Bodies { rows } => {
+                for ((path, f), row) in self.bodies.iter_mut().zip(rows) {
+                    writeln!(f, "{row}").map_err(|e| named(e, path))?;
+                }
+            }
+            Msg::Vtk { index, frame } => {
+                let name = format!("particles_{index:05}.vtp");
+                let path = self.dir.join("vtk").join(&name);
+                vtk::write_vtp(&path, &frame).map_err(|e| named(e, &path))?;
+                self.frames.push((frame.time, name));
+                vtk::write_pvd(&self.pvd, &self.frames).map_err(|e| named(e, &self.pvd))?;
+            }
+            Msg::Checkpoint { index, bytes } => {
+                // The rows sent before this checkpoint go to disk before it exists: a run
+                // killed later resumes from it with its records whole.
+                self.flush()?;
+                let cdir = self.dir.join("checkpoints");
+                write_synced(&cdir, &crate::checkpoint::file_name(index), &bytes)?;
+                if index >= 2 {
+                    let old = cdir.join(crate::checkpoint::file_name(index - 2));
+                    let _ = std::fs::remove_file(old);
+                }
+            }
+        }
+        Ok(())
+    }
+
+    fn flush(&mut self) -> std::io::Result<()> {
+        for (path, f) in self.gauges.iter_mut().chain(self.bodies.iter_mut()) {
+            f.flush().map_err(|e| named(e, path))?;
+        }
+        Ok(())
+    }
+}
+
 /// Writes `bytes` to `dir/name` whole or not at all: to a temporary file, synced to the disk,
 /// then renamed over the name (and the directory synced), so a crash or a full disk never
 /// leaves a half file under that name.
@@ -102,24 +169,21 @@ impl Writer {
         if !bodies.is_empty() {
             std::fs::create_dir_all(dir.join("bodies"))?;
         }
-        let open = |path: PathBuf, header: &str| -> std::io::Result<BufWriter<File>> {
+        let open = |path: PathBuf, header: &str| -> std::io::Result<Csv> {
             // A resumed run keeps a file it has; one it lacks (a new output) gets its header.
             let f = if let (Some(at), true) = (resume_at, path.is_file()) {
-                truncate_csv(&path, at)?;
-                OpenOptions::new().append(true).create(true).open(&path)?
+                truncate_csv(&path, at).map_err(|e| named(e, &path))?;
+                OpenOptions::new().append(true).create(true).open(&path)
             } else {
-                let mut f = File::create(&path)?;
-                writeln!(f, "{header}")?;
-                f
+                File::create(&path).and_then(|mut f| writeln!(f, "{header}").map(|_| f))
             };
-            Ok(BufWriter::new(f))
+            let f = f.map_err(|e| named(e, &path))?;
+            Ok((path, BufWriter::new(f)))
         };
-        let mut files = vec![];
+        let mut gauge_files = vec![];
         for (name, header) in gauges {
-            files.push(open(
-                dir.join("gauges").join(format!("{name}.csv")),
-                header,
-            )?);
+            let path = dir.join("gauges").join(format!("{name}.csv"));
+            gauge_files.push(open(path, header)?);
         }
         let mut body_files = vec![];
         for (stem, header) in bodies {
@@ -127,58 +191,26 @@ impl Writer {
             body_files.push(open(path, header)?);
         }
         let pvd = dir.join("vtk").join("particles.pvd");
-        let mut frames = match resume_at {
+        let frames = match resume_at {
             Some(at) => vtk::read_pvd(&pvd)
                 .into_iter()
                 .filter(|f| f.0 <= at.time)
                 .collect(),
             None => vec![],
         };
-        let dir: PathBuf = dir.to_path_buf();
+        let mut files = Files {
+            dir: dir.to_path_buf(),
+            gauges: gauge_files,
+            bodies: body_files,
+            pvd,
+            frames,
+        };
         let (tx, rx) = bounded::<Msg>(4);
         let handle = std::thread::spawn(move || -> std::io::Result<()> {
             for msg in rx {
-                match msg {
-                    Msg::Gauges { time, rows } => {
-                        for (f, row) in files.iter_mut().zip(rows) {
-                            write!(f, "{time:.6}")?;
-                            for v in row {
-                                write!(f, ",{v:.6e}")?;
-                            }
-                            writeln!(f)?;
-                        }
-                    }
-                    Msg::Bodies { rows } => {
-                        for (f, row) in body_files.iter_mut().zip(rows) {
-                            writeln!(f, "{row}")?;
-                        }
-                    }
-                    Msg::Vtk { index, frame } => {
-                        let name = format!("particles_{index:05}.vtp");
-                        vtk::write_vtp(&dir.join("vtk").join(&name), &frame)?;
-                        frames.push((frame.time, name));
-                        vtk::write_pvd(&pvd, &frames)?;
-                    }
-                    Msg::Checkpoint { index, bytes } => {
-                        // The rows sent before this checkpoint go to disk before it exists:
-                        // a run killed later resumes from it with its records whole.
-                        for f in files.iter_mut().chain(body_files.iter_mut()) {
-                            f.flush()?;
-                        }
-                        let cdir = dir.join("checkpoints");
-                        write_synced(&cdir, &crate::checkpoint::file_name(index), &bytes)?;
-                        if index >= 2 {
-                            let _ = std::fs::remove_file(
-                                cdir.join(crate::checkpoint::file_name(index - 2)),
-                            );
-                        }
-                    }
-                }
+                files.take(msg)?;
             }
-            for f in files.iter_mut().chain(body_files.iter_mut()) {
-                f.flush()?;
-            }
-            Ok(())
+            files.flush()
         });
         Ok(Writer {
             tx: Some(tx),
@@ -186,9 +218,10 @@ impl Writer {
         })
     }
 
-    pub fn send(&self, msg: Msg) {
-        // A send fails only when the writer thread died; `finish` reports its error.
-        let _ = self.tx.as_ref().expect("writer open").send(msg);
+    /// Hands a message to the writer thread; false when the thread has stopped on an error
+    /// (which [`Writer::finish`] returns).
+    pub fn send(&self, msg: Msg) -> bool {
+        self.tx.as_ref().expect("writer open").send(msg).is_ok()
     }
 
     /// Closes the channel and waits until everything is on disk.

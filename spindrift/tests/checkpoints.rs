@@ -170,3 +170,81 @@ fn a_damaged_newest_checkpoint_falls_back_to_the_older_one() {
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(err.contains("no good checkpoint"), "{err}");
 }
+
+/// Mounts a tmpfs of `size` at `at`; false where this user may not mount (not root).
+fn mount_tmpfs(at: &Path, size: &str) -> bool {
+    Command::new("mount")
+        .args(["-t", "tmpfs", "-o", &format!("size={size}"), "tmpfs"])
+        .arg(at)
+        .stderr(Stdio::null())
+        .status()
+        .is_ok_and(|s| s.success())
+}
+
+/// A run whose output directory fills (a 128 KiB tmpfs: two checkpoints fit, a third does not)
+/// stops with an error naming the file, keeps its last good checkpoint, and once the disk is
+/// made larger resumes to records identical to a run that never ran out of space.
+#[test]
+fn a_full_disk_stops_the_run_which_resumes_once_space_is_freed() {
+    let d = tmp("full");
+    let scene = d.join("scene.json");
+    std::fs::write(&scene, SCENE).unwrap();
+    let s = scene.to_str().unwrap();
+    let disk = d.join("disk");
+    std::fs::create_dir_all(&disk).unwrap();
+    if !mount_tmpfs(&disk, "128k") {
+        println!("skipped: mounting a tmpfs needs root on this machine");
+        return;
+    }
+    let unmount = || {
+        let _ = Command::new("umount").arg(&disk).status();
+    };
+    let out = disk.join("run");
+    let o = exe()
+        .args(["run", s, "--threads", "1", "--no-vtk", "--out"])
+        .arg(&out)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr).to_string();
+    let kept = std::fs::read_dir(out.join("checkpoints")).map_or(0, |d| {
+        d.flatten()
+            .filter(|e| e.file_name().to_string_lossy().starts_with("ckpt_"))
+            .count()
+    });
+    let remounted = Command::new("mount")
+        .args(["-o", "remount,size=8m"])
+        .arg(&disk)
+        .status()
+        .is_ok_and(|s| s.success());
+    let resumed = exe()
+        .args(["run", "--resume"])
+        .arg(&out)
+        .args(["--threads", "1", "--no-vtk"])
+        .output()
+        .unwrap();
+    let records_after = records(&out);
+    unmount();
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(err.contains("No space left on device"), "{err}");
+    assert!(
+        err.contains(disk.to_str().unwrap()),
+        "the file is named: {err}"
+    );
+    assert!(kept >= 1, "a good checkpoint is kept");
+    assert!(remounted);
+    let rerr = String::from_utf8_lossy(&resumed.stderr);
+    assert!(resumed.status.success(), "{rerr}");
+    assert!(
+        !rerr.contains("damaged"),
+        "the kept checkpoint is whole: {rerr}"
+    );
+    let whole = d.join("whole");
+    let o = run(&["run", s, "--out"], &whole).status().unwrap();
+    assert!(o.success());
+    let expected = records(&whole);
+    assert_eq!(expected.len(), records_after.len());
+    for ((na, ra), (nb, rb)) in expected.iter().zip(&records_after) {
+        assert_eq!(na, nb);
+        assert!(ra == rb, "{na} differs after the full disk");
+    }
+}
