@@ -58,36 +58,53 @@ pub fn generate(scene: &Scene, dp: f64) -> Generated {
         shape(&mut one, scene, dp, &b.shape);
         g.bodies.push(one.walls);
     }
-    for b in &scene.fluid {
-        let FluidBlock::Box { min, max } = b;
-        let n: Vec<i64> = (0..3)
-            .map(|k| {
-                if scene.dim == 2 && k == 1 {
-                    1
-                } else {
-                    count(min[k], max[k], dp)
-                }
+    for (bi, b) in scene.fluid.iter().enumerate() {
+        fluid_block(&mut g, scene, dp, b, &scene.fluid[..bi]);
+    }
+    g
+}
+
+/// The lattice points of one fluid block outside every obstacle and every earlier block
+/// (`before`): where blocks overlap, the earlier one fills the overlap and each point is placed
+/// once.
+fn fluid_block(g: &mut Generated, scene: &Scene, dp: f64, b: &FluidBlock, before: &[FluidBlock]) {
+    let FluidBlock::Box { min, max } = b;
+    let n: Vec<i64> = (0..3)
+        .map(|k| {
+            if scene.dim == 2 && k == 1 {
+                1
+            } else {
+                count(min[k], max[k], dp)
+            }
+        })
+        .collect();
+    let top = min[2] + n[2] as f64 * dp;
+    // The region each earlier block's lattice fills: [min, min + n dp) on each axis.
+    let filled = |x: [f64; 3]| {
+        before.iter().any(|e| {
+            let FluidBlock::Box { min, max } = e;
+            axes(scene.dim).iter().all(|&k| {
+                let end = min[k] + count(min[k], max[k], dp) as f64 * dp;
+                x[k] >= min[k] && x[k] < end
             })
-            .collect();
-        let top = min[2] + n[2] as f64 * dp;
-        for k in 0..n[2] {
-            for j in 0..n[1] {
-                for i in 0..n[0] {
-                    let y = if scene.dim == 2 {
-                        0.0
-                    } else {
-                        at(min[1], j, dp)
-                    };
-                    let x = [at(min[0], i, dp), y, at(min[2], k, dp)];
-                    if !inside_solid(scene, x) {
-                        g.fluid.push(x);
-                        g.fluid_top.push(top);
-                    }
+        })
+    };
+    for k in 0..n[2] {
+        for j in 0..n[1] {
+            for i in 0..n[0] {
+                let y = if scene.dim == 2 {
+                    0.0
+                } else {
+                    at(min[1], j, dp)
+                };
+                let x = [at(min[0], i, dp), y, at(min[2], k, dp)];
+                if !inside_solid(scene, x) && !filled(x) {
+                    g.fluid.push(x);
+                    g.fluid_top.push(top);
                 }
             }
         }
     }
-    g
 }
 
 /// Adds the particles of one wall or body shape to `g.walls`.
@@ -392,6 +409,65 @@ mod tests {
             .find(|w| w.pos[0] < 0.0 && w.pos[2] < 0.0)
             .unwrap();
         assert!((c.ghost[0] - 0.01).abs() < 1e-6 && (c.ghost[2] - 0.01).abs() < 1e-6);
+    }
+
+    /// Overlapping blocks place each lattice point once: a 0.5 × 0.5 m block and a second that
+    /// overlaps it by 0.4 m along x at dp = 0.02 m make 25 × 25 + 5 × 25 points in 2-D,
+    /// and in 3-D the union of two boxes on one lattice; no two particles share a point.
+    #[test]
+    fn overlapping_fluid_blocks_fill_each_point_once() {
+        let two = |dim: u32, y: &str| {
+            scene(&format!(
+                r#"{{"format":1,"name":"t","dim":{dim},"dp":0.02,"end_time":1,
+              "fluid":[{{"box":{{"min":[0,0,0],"max":[0.5,{y},0.5]}}}},
+                       {{"box":{{"min":[0.1,0,0],"max":[0.6,{y},0.5]}}}}],
+              "walls":[{{"tank":{{"min":[0,0,0],"max":[1,{y},1],"layers":4}}}}]}}"#
+            ))
+        };
+        let g = generate(&two(2, "0"), 0.02);
+        assert_eq!(g.fluid.len(), 25 * 25 + 5 * 25);
+        let g = generate(&two(3, "0.2"), 0.02);
+        assert_eq!(g.fluid.len(), 30 * 10 * 25);
+        let mut keys: Vec<[i64; 3]> = g
+            .fluid
+            .iter()
+            .map(|x| x.map(|v| (v / 0.01).round() as i64))
+            .collect();
+        keys.sort();
+        keys.dedup();
+        assert_eq!(keys.len(), g.fluid.len(), "two particles at one point");
+    }
+
+    /// No fluid inside any solid shape, wall or body: a box and a cylinder of each kind sit in
+    /// the water and no fluid particle lies inside them.
+    #[test]
+    fn no_fluid_inside_walls_or_bodies_of_any_shape() {
+        let s = scene(
+            r#"{"format":1,"name":"t","dim":3,"dp":0.02,"end_time":1,
+          "fluid":[{"box":{"min":[0,0,0],"max":[1,0.4,0.4]}}],
+          "walls":[{"tank":{"min":[0,0,0],"max":[1,0.4,0.8],"layers":4}},
+                   {"box":{"min":[0.1,0.1,0],"max":[0.2,0.2,0.3]}},
+                   {"cylinder":{"center":[0.35,0.2,0],"radius":0.06,"z_min":0,"z_max":0.3}}],
+          "bodies":[{"name":"b","shape":{"box":{"min":[0.5,0.1,0.1],"max":[0.6,0.2,0.2],"layers":2}},
+                     "mass":{"density":800},"joint":"fixed"},
+                    {"name":"c","shape":{"cylinder":{"center":[0.8,0.2,0],"radius":0.05,"z_min":0.05,"z_max":0.35,"layers":2}},
+                     "mass":{"density":800},"joint":"fixed"}]}"#,
+        );
+        let g = generate(&s, 0.02);
+        let inside = |x: &[f64; 3]| {
+            let in_box = |lo: [f64; 3], hi: [f64; 3]| (0..3).all(|k| x[k] > lo[k] && x[k] < hi[k]);
+            let in_cyl = |c: [f64; 2], r: f64, z0: f64, z1: f64| {
+                (x[0] - c[0]).hypot(x[1] - c[1]) < r && x[2] > z0 && x[2] < z1
+            };
+            in_box([0.1, 0.1, 0.0], [0.2, 0.2, 0.3])
+                || in_cyl([0.35, 0.2], 0.06, 0.0, 0.3)
+                || in_box([0.5, 0.1, 0.1], [0.6, 0.2, 0.2])
+                || in_cyl([0.8, 0.2], 0.05, 0.05, 0.35)
+        };
+        assert!(!g.fluid.is_empty());
+        assert!(g.fluid.iter().all(|x| !inside(x)));
+        // Each shape displaced the water it holds: fewer than the full block.
+        assert!(g.fluid.len() < 50 * 20 * 20);
     }
 
     #[test]
