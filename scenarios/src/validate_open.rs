@@ -21,18 +21,37 @@ fn plane(
         (1..=64).contains(&layers),
         "1 to 64 layers (8 is the paper's; at least 2h/dp gives the fluid full support)",
     )?;
-    range(format!("{f}.bed"), bed, true, "a finite height (m)")?;
+    // The buffer's rows span bed..z_max: a bed under the fluid, or a top far above the
+    // water, makes rows nothing fills (and, far enough, more rows than memory holds).
+    let floor = s
+        .fluid
+        .iter()
+        .map(|b| {
+            let crate::scene::FluidBlock::Box { min, .. } = b;
+            min[2]
+        })
+        .fold(f64::INFINITY, f64::min);
+    range(
+        format!("{f}.bed"),
+        bed,
+        bed >= floor - s.dp,
+        &format!(
+            "a height at or above the fluid's bottom − dp = {} m",
+            floor - s.dp
+        ),
+    )?;
     range(
         format!("{f}.still_water_level"),
         swl,
         swl > bed + s.dp,
         &format!("above bed + dp = {} m", bed + s.dp),
     )?;
+    let top = swl + 2.0 * (swl - bed);
     range(
         format!("{f}.z_max"),
         z_max,
-        z_max >= swl,
-        &format!("at or above still_water_level = {swl} m"),
+        z_max >= swl && z_max <= top,
+        &format!("from still_water_level = {swl} m to still_water_level + 2 × depth = {top} m"),
     )
 }
 

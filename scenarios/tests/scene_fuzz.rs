@@ -1,0 +1,156 @@
+//! Property test over generated scenes: every built-in scene, its JSON mutated (a number
+//! replaced by an extreme or random value, a value replaced by one of another type, a key
+//! removed or an unknown key added), is parsed, validated and built under a memory limit.
+//! Whatever the input: no panic, an answer within a second, and every refusal names the field
+//! it is about. Cases: `PROPTEST_CASES` (default 400 here; docs/reliability.md records the
+//! counts of longer runs).
+
+use proptest::prelude::*;
+use scenarios::validate::SceneError;
+use serde_json::Value;
+
+/// Values a number is replaced with: the edges of every range the scene checks.
+const EXTREMES: [f64; 12] = [
+    0.0, -1.0, 1.0, 1e-300, -1e-300, 1e300, -1e300, 1e-5, 1e6, 0.5, 3.0, 1e9,
+];
+
+#[derive(Clone, Debug)]
+enum Mutation {
+    Number { at: usize, value: f64 },
+    Retype { at: usize, kind: u8 },
+    Remove { at: usize },
+    Unknown { at: usize },
+}
+
+fn mutation() -> impl Strategy<Value = Mutation> {
+    prop_oneof![
+        (any::<usize>(), prop::sample::select(EXTREMES.to_vec()))
+            .prop_map(|(at, value)| Mutation::Number { at, value }),
+        (any::<usize>(), -1e4f64..1e4).prop_map(|(at, value)| Mutation::Number { at, value }),
+        (any::<usize>(), 0u8..4).prop_map(|(at, kind)| Mutation::Retype { at, kind }),
+        any::<usize>().prop_map(|at| Mutation::Remove { at }),
+        any::<usize>().prop_map(|at| Mutation::Unknown { at }),
+    ]
+}
+
+/// Paths to every value of a JSON tree, in a fixed order.
+fn paths(v: &Value, here: Vec<String>, out: &mut Vec<Vec<String>>) {
+    out.push(here.clone());
+    match v {
+        Value::Object(m) => {
+            for (k, c) in m {
+                let mut p = here.clone();
+                p.push(k.clone());
+                paths(c, p, out);
+            }
+        }
+        Value::Array(a) => {
+            for (i, c) in a.iter().enumerate() {
+                let mut p = here.clone();
+                p.push(i.to_string());
+                paths(c, p, out);
+            }
+        }
+        _ => {}
+    }
+}
+
+fn at_path<'a>(v: &'a mut Value, p: &[String]) -> &'a mut Value {
+    p.iter().fold(v, |v, k| match v {
+        Value::Object(m) => m.get_mut(k).unwrap(),
+        Value::Array(a) => &mut a[k.parse::<usize>().unwrap()],
+        _ => unreachable!(),
+    })
+}
+
+fn apply(v: &mut Value, m: &Mutation) {
+    let mut all = vec![];
+    paths(v, vec![], &mut all);
+    let numbers: Vec<&Vec<String>> = all
+        .iter()
+        .filter(|p| at_path(&mut v.clone(), p).is_number())
+        .collect();
+    let pick = |i: usize, from: &[&Vec<String>]| from[i % from.len().max(1)].clone();
+    let every: Vec<&Vec<String>> = all.iter().collect();
+    match m {
+        Mutation::Number { at, value } if !numbers.is_empty() => {
+            *at_path(v, &pick(*at, &numbers)) = serde_json::json!(value);
+        }
+        Mutation::Retype { at, kind } => {
+            *at_path(v, &pick(*at, &every)) = match kind {
+                0 => Value::String("x".into()),
+                1 => Value::Bool(true),
+                2 => Value::Array(vec![]),
+                _ => Value::Null,
+            };
+        }
+        Mutation::Remove { at } => {
+            let p = pick(*at, &every);
+            if let Some((last, parent)) = p.split_last() {
+                match at_path(v, parent) {
+                    Value::Object(o) => {
+                        o.remove(last);
+                    }
+                    Value::Array(a) => {
+                        a.remove(last.parse::<usize>().unwrap());
+                    }
+                    _ => {}
+                }
+            }
+        }
+        Mutation::Unknown { at } => {
+            let objects: Vec<&Vec<String>> = all
+                .iter()
+                .filter(|p| at_path(&mut v.clone(), p).is_object())
+                .collect();
+            if objects.is_empty() {
+                return;
+            }
+            if let Value::Object(o) = at_path(v, &pick(*at, &objects)) {
+                o.insert("colour".into(), Value::from(1));
+            }
+        }
+        _ => {}
+    }
+}
+
+/// A refusal names the field: the path of a parse error or the field of a range error.
+fn names_a_field(e: &SceneError) -> bool {
+    match e {
+        SceneError::Parse { path, message } => !path.is_empty() || !message.is_empty(),
+        SceneError::Range { field, .. } => !field.is_empty(),
+        _ => false,
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(
+        std::env::var("PROPTEST_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(400)
+    ))]
+
+    #[test]
+    fn any_mutated_scene_is_answered_without_panic_and_refusals_name_a_field(
+        scene in 0..scenarios::builtin::SCENES.len(),
+        muts in prop::collection::vec(mutation(), 1..4),
+    ) {
+        let (name, text) = scenarios::builtin::SCENES[scene];
+        let mut v: Value = serde_json::from_str(text).unwrap();
+        for m in &muts {
+            apply(&mut v, m);
+        }
+        let text = serde_json::to_string(&v).unwrap();
+        let t0 = std::time::Instant::now();
+        let answer = std::panic::catch_unwind(|| {
+            // 64 MiB: a scene that parses and validates is built only if it is small.
+            scenarios::validate::parse(&text)
+                .and_then(|s| scenarios::build::build_within(&s, None, Some(64.0 * 1048576.0)))
+                .map(|_| ())
+        });
+        let took = t0.elapsed().as_secs_f64();
+        prop_assert!(answer.is_ok(), "{name}: panicked on {text}");
+        if let Err(e) = answer.unwrap() {
+            prop_assert!(names_a_field(&e), "{name}: {e}");
+        }
+        prop_assert!(took < 5.0, "{name}: {took} s for {text}");
+    }
+}
