@@ -9,7 +9,7 @@ use mbd::math::DVec3;
 use mbd::{BodyGraph, BodySpec, GraphConfig, Inertia, MassProps, Mooring};
 use std::f64::consts::PI;
 
-fn v3(a: [f64; 3]) -> DVec3 {
+pub(crate) fn v3(a: [f64; 3]) -> DVec3 {
     DVec3::new(a[0], a[1], a[2])
 }
 

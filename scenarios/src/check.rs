@@ -23,12 +23,7 @@ pub fn report_estimate(scene: &Scene, e: &Estimate, threads: usize) -> String {
     let c0 = ph.sound_speed(hi - lo);
     let dt = ph.cfl * h / c0;
     let steps = (scene.end_time / dt).ceil();
-    let n = e.particles as f64;
-    let per_thread = if dim == 2 {
-        PARTICLE_STEPS_PER_S_PER_THREAD_2D
-    } else {
-        PARTICLE_STEPS_PER_S_PER_THREAD_3D
-    };
+    let secs = runtime_s(steps, e.particles as f64, dim, threads);
     let mut s = String::new();
     s += &format!("scene: {}\n", scene.name);
     s += &format!("dim: {dim}\n");
@@ -40,7 +35,6 @@ pub fn report_estimate(scene: &Scene, e: &Estimate, threads: usize) -> String {
     s += &format!("end_time: {} s\n", scene.end_time);
     s += &format!("steps_estimate: {steps:.0} (at the first dt; impacts shorten dt)\n");
     s += &format!("memory_estimate: {}\n", crate::estimate::bytes(e.bytes));
-    let secs = steps * n / (per_thread * threads.max(1) as f64);
     s += &format!("runtime_estimate: {secs:.3e} s on {threads} threads\n");
     s += &format!(
         "note: counted from the geometry (above {BUILD_TO_COUNT} particles the scene is not built \
@@ -68,17 +62,22 @@ fn estimate_lines(e: &Estimate) -> String {
 const PARTICLE_STEPS_PER_S_PER_THREAD_2D: f64 = 4.0e5;
 const PARTICLE_STEPS_PER_S_PER_THREAD_3D: f64 = 8.0e4;
 
+/// Seconds for `steps` steps of `n` particles at the bench's throughput per thread.
+fn runtime_s(steps: f64, n: f64, dim: u32, threads: usize) -> f64 {
+    let per_thread = if dim == 2 {
+        PARTICLE_STEPS_PER_S_PER_THREAD_2D
+    } else {
+        PARTICLE_STEPS_PER_S_PER_THREAD_3D
+    };
+    steps * n / (per_thread * threads.max(1) as f64)
+}
+
 pub fn report(b: &Built, threads: usize) -> String {
     let m = &b.model;
     let n = b.state.particles.len();
     let dt = m.dt_initial();
     let steps = (b.scene.end_time / dt).ceil();
-    let per_thread = if m.dim.n() == 2 {
-        PARTICLE_STEPS_PER_S_PER_THREAD_2D
-    } else {
-        PARTICLE_STEPS_PER_S_PER_THREAD_3D
-    };
-    let secs = steps * n as f64 / (per_thread * threads.max(1) as f64);
+    let secs = runtime_s(steps, n as f64, m.dim.n() as u32, threads);
     let bytes = sph_core::Compute::bytes_per_particle(&sph_core::Cpu::new(m), n) * n as f64;
     let mut s = String::new();
     s += &format!("scene: {}\n", b.scene.name);

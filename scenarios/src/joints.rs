@@ -5,6 +5,7 @@
 //! it implements [`JointType`] (usually a few lines around its `mbd::Element`), registers it in
 //! the build's [`JointTypes`], and scenes name it as `{"custom": {"type": NAME, "params": {...}}}`.
 
+use crate::bodies::v3;
 use crate::validate::{finite3, range, SceneError};
 use mbd::math::DVec3;
 use mbd::{BodyId, Element, Fixed, Free, Hinge, MassProps, Prescribed, Sinusoid, SpringModel};
@@ -109,10 +110,6 @@ impl std::fmt::Debug for JointTypes {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.debug_list().entries(self.0.keys()).finish()
     }
-}
-
-fn v3(a: [f64; 3]) -> DVec3 {
-    DVec3::new(a[0], a[1], a[2])
 }
 
 fn unit_axis(field: &str, v: [f64; 3]) -> Result<(), SceneError> {

@@ -114,11 +114,15 @@ fn apply(v: &mut Value, m: &Mutation) {
     }
 }
 
-/// A refusal names the field: the path of a parse error or the field of a range error.
-fn names_a_field(e: &SceneError) -> bool {
+/// A refusal names the field: a range error its field; a parse error its path into the
+/// document, or, at the top level (path "."), the key in backticks (``missing field `fluid` ``)
+/// unless the document itself is no longer an object.
+fn names_a_field(e: &SceneError, root_is_object: bool) -> bool {
     match e {
-        SceneError::Parse { path, message } => !path.is_empty() || !message.is_empty(),
-        SceneError::Range { field, .. } => !field.is_empty(),
+        SceneError::Parse { path, message } => {
+            path != "." || message.contains('`') || !root_is_object
+        }
+        SceneError::Range { field, .. } => !field.is_empty() && !field.starts_with('.'),
         _ => false,
     }
 }
@@ -138,6 +142,7 @@ proptest! {
         for m in &muts {
             apply(&mut v, m);
         }
+        let root_is_object = v.is_object();
         let text = serde_json::to_string(&v).unwrap();
         let t0 = std::time::Instant::now();
         let answer = std::panic::catch_unwind(|| {
@@ -149,7 +154,7 @@ proptest! {
         let took = t0.elapsed().as_secs_f64();
         prop_assert!(answer.is_ok(), "{name}: panicked on {text}");
         if let Err(e) = answer.unwrap() {
-            prop_assert!(names_a_field(&e), "{name}: {e}");
+            prop_assert!(names_a_field(&e, root_is_object), "{name}: {e}");
         }
         prop_assert!(took < 5.0, "{name}: {took} s for {text}");
     }
