@@ -16,11 +16,12 @@ pub struct CouplingConfig {
     pub period_fraction: f64,
     /// Steps between energy checks.
     pub energy_every: u64,
-    /// Energy gain that stops the run (J; J/m in 2-D); None: the bodies' initial kinetic and
-    /// elastic energy plus Σ m|g|dp (lifting every body by one particle spacing), the smallest
-    /// energy the fluid can hand a body with no instability.
+    /// Energy made at one body's interface with the fluid that stops the run (J; J/m in 2-D);
+    /// None: the bodies' initial kinetic and elastic energy, plus the body's m|g|dp (lifting
+    /// it by one particle spacing), plus ½ρ0|g|A dp² (A its plan area: the hydrostatic energy
+    /// of a floating body heaving by dp), the scale of what pressure noise at the particle
+    /// scale passes back and forth through a stable interface.
     pub energy_tolerance: Option<f64>,
-    /// Off where energy enters uncounted (an open-boundary inlet).
     pub energy_watch: bool,
 }
 
@@ -51,8 +52,6 @@ pub struct Coupler {
     bodies: Vec<BodyId>,
     /// The element that holds each body (its angle and reaction are reported).
     holders: Vec<Option<ElementId>>,
-    /// Prescribed bodies: the work they do on the fluid is energy put in.
-    kinematic: Vec<bool>,
     table: Table,
     ghosts: Vec<[f32; 3]>,
     mass: f64,
@@ -64,11 +63,14 @@ pub struct Coupler {
     states: Vec<BodyState>,
     /// The corrector loads of the last accepted step.
     last: Vec<Wrench>,
+    /// Power made at each body's interface (W), from the corrector's pair forces.
+    made: Vec<f64>,
     /// Each body's band edges (empty: no bands), and the force on each band.
     band_edges: Vec<Vec<f64>>,
     bands: Vec<Vec<DVec3>>,
     last_bands: Vec<Vec<DVec3>>,
-    work_pending: f64,
+    /// The energy made at each interface over the step being taken (J).
+    made_pending: Vec<f64>,
     dt_limit: f64,
     watch: EnergyWatch,
 }
@@ -93,44 +95,42 @@ impl Coupler {
             .iter()
             .map(|&b| graph.support(b).map(|s| s.1))
             .collect();
-        let kinematic = bodies
-            .iter()
-            .map(|&b| matches!(graph.support(b), Some((Support::Kinematic, _))))
-            .collect();
         let f_max = graph.natural_frequencies().first().map_or(0.0, |&(_, f)| f);
         let dt_limit = if f_max > 0.0 {
             config.period_fraction / f_max
         } else {
             f64::INFINITY
         };
-        // Fixed and prescribed bodies have no dynamics to go unstable: only a scene with a free
-        // or jointed body is watched.
-        let dynamic: Vec<BodyId> = bodies
+        // Fixed and prescribed bodies have no dynamics to go unstable: only free or jointed
+        // bodies are watched.
+        let watched: Vec<bool> = bodies
             .iter()
-            .copied()
-            .filter(|&b| {
+            .map(|&b| {
                 !matches!(
                     graph.support(b),
                     Some((Support::Fixed | Support::Kinematic, _))
                 )
             })
             .collect();
-        let tolerance = config.energy_tolerance.unwrap_or_else(|| {
-            let e = graph.energy();
-            let lift: f64 = dynamic
-                .iter()
-                .map(|&b| graph.mass(b).mass * model.g_abs() * model.dp)
-                .sum();
-            e.kinetic + e.elastic + lift
-        });
-        let watched = config.energy_watch && !dynamic.is_empty();
+        let e = graph.energy();
+        let tolerances = attachments
+            .iter()
+            .map(|a| {
+                config.energy_tolerance.unwrap_or_else(|| {
+                    let g = model.g_abs();
+                    let dp = model.dp;
+                    let lift = graph.mass(a.body).mass * g * dp;
+                    let heave = 0.5 * model.rho0() * g * plan_area(a, model) * dp * dp;
+                    e.kinetic + e.elastic + lift + heave
+                })
+            })
+            .collect();
         let n = bodies.len();
         let mut c = Coupler {
             table: Table::new(&attachments),
             graph,
             bodies,
             holders,
-            kinematic,
             ghosts: model.ghost.clone(),
             mass: model.mass,
             start: None,
@@ -138,12 +138,18 @@ impl Coupler {
             coms: vec![DVec3::ZERO; n],
             states: Vec::with_capacity(n),
             last: vec![Wrench::ZERO; n],
+            made: vec![0.0; n],
             band_edges,
             last_bands: bands.clone(),
             bands,
-            work_pending: 0.0,
+            made_pending: vec![0.0; n],
             dt_limit,
-            watch: EnergyWatch::new(config.energy_every, tolerance, watched),
+            watch: EnergyWatch::new(
+                config.energy_every,
+                tolerances,
+                watched,
+                config.energy_watch,
+            ),
         };
         c.refresh_states();
         c.turn_ghosts();
@@ -230,7 +236,7 @@ impl Coupler {
         if same_bands {
             self.last_bands.clone_from(&s.last_bands);
         }
-        self.watch = s.watch.clone();
+        self.watch.resume_from(&s.watch);
         self.refresh_states();
         self.turn_ghosts();
         Ok(())
@@ -304,6 +310,24 @@ impl Coupler {
     }
 }
 
+/// The area a body covers in plan (x, y; its length in 2-D), from its particles' reference
+/// positions, each standing for a dp square.
+fn plan_area(a: &Attachment, model: &Model) -> f64 {
+    let extent = |k: usize| {
+        let (lo, hi) = a
+            .particles
+            .iter()
+            .fold((f64::MAX, f64::MIN), |(lo, hi), p| {
+                (lo.min(p.reference[k]), hi.max(p.reference[k]))
+            });
+        (hi - lo).max(0.0) + model.dp
+    };
+    match model.dim {
+        sph_core::Dim::Two => extent(0),
+        sph_core::Dim::Three => extent(0) * extent(1),
+    }
+}
+
 /// Each body has particles, all of them boundary particles, and band edges that make bands.
 fn check_attachments(
     graph: &BodyGraph,
@@ -368,6 +392,7 @@ impl BodyMotion for Coupler {
             crate::loads::Sums {
                 wrenches: &mut self.loads,
                 bands: &mut self.bands,
+                made: &mut self.made,
             },
         );
         if let Some(k) = self.loads.iter().position(|w| !w.is_finite()) {
@@ -391,14 +416,8 @@ impl BodyMotion for Coupler {
                 self.step_graph(dt)?;
                 self.last.clone_from(&self.loads);
                 self.last_bands.clone_from(&self.bands);
-                self.work_pending = 0.0;
-                for (k, &b) in self.bodies.iter().enumerate() {
-                    if self.kinematic[k] {
-                        let s = self.graph.body_state(b);
-                        let w = self.loads[k];
-                        // The fluid pushes the body with F; the body does −F·V on the fluid.
-                        self.work_pending -= (w.force.dot(s.linvel) + w.torque.dot(s.angvel)) * dt;
-                    }
+                for (e, p) in self.made_pending.iter_mut().zip(&self.made) {
+                    *e = p * dt;
                 }
             }
         }
@@ -408,36 +427,31 @@ impl BodyMotion for Coupler {
         Ok(())
     }
 
-    fn finish(
-        &mut self,
-        time: f64,
-        fluid_energy: &mut dyn FnMut() -> f64,
-    ) -> Result<(), BodyFailure> {
-        self.watch.work_in += self.work_pending;
-        self.work_pending = 0.0;
-        if !self.watch.due() {
+    fn finish(&mut self, time: f64) -> Result<(), BodyFailure> {
+        let excess = self.watch.book(&self.made_pending);
+        self.made_pending.fill(0.0);
+        let Some(x) = excess else {
             return Ok(());
-        }
-        let e = fluid_energy() + self.graph.energy().total();
-        match self.watch.observe(e) {
-            None => Ok(()),
-            Some(gain) => {
-                let mut f = self.failure(
-                    format!(
-                        "the energy of fluid and bodies grew by {gain:.4e} J (limit {:.4e} J) by \
-                         t = {time:.5} s with no work put in",
-                        self.watch.tolerance
-                    ),
-                    "the explicit fluid–body coupling is unstable: a body too light for the water \
-                     it moves (its added mass well above its own mass) or a spring too stiff for \
-                     the time step; make the body heavier or stiffer in inertia, lower cfl or \
-                     coupling.period_fraction, or check the body's mass and inertia",
-                );
-                f.value = gain;
-                f.limit = self.watch.tolerance;
-                Err(f)
-            }
-        }
+        };
+        let name = self.graph.body_name(self.bodies[x.body]).to_string();
+        let mut f = self.failure(
+            format!(
+                "the interface of '{name}' with the fluid made {:.4e} J of energy (limit {:.4e} \
+                 J) by t = {time:.5} s: the fluid's loads did more work on the body than the \
+                 fluid gave up",
+                x.gain, x.tolerance
+            ),
+            "the explicit fluid–body coupling is unstable: a body too light for the water \
+             it moves (its added mass well above its own mass) or a spring too stiff for \
+             the time step; make the body heavier or stiffer in inertia, lower cfl or \
+             coupling.period_fraction, or check the body's mass and inertia",
+        );
+        f.body = name;
+        let c = self.graph.body_state(self.bodies[x.body]).com;
+        f.position = [c.x, c.y, c.z];
+        f.value = x.gain;
+        f.limit = x.tolerance;
+        Err(f)
     }
 
     fn rollback(&mut self) {
@@ -445,7 +459,7 @@ impl BodyMotion for Coupler {
             // The snapshot is from this graph: restoring cannot fail.
             let _ = self.graph.restore(&s);
         }
-        self.work_pending = 0.0;
+        self.made_pending.fill(0.0);
         self.refresh_states();
         self.turn_ghosts();
     }

@@ -9,10 +9,13 @@ use sph_core::BodyParticles;
 pub(crate) struct Sums<'a> {
     pub wrenches: &'a mut [Wrench],
     pub bands: &'a mut [Vec<DVec3>],
+    /// Power made at each body's interface with the fluid (W; W/m in 2-D).
+    pub made: &'a mut [f64],
 }
 
-/// F = Σ m a_i and T = Σ (x_i − c) × m a_i per body, c the body's centre of mass now; and
-/// F over the particles of each load band of a body that has bands.
+/// F = Σ m a_i and T = Σ (x_i − c) × m a_i per body, c the body's centre of mass now; F over
+/// the particles of each load band of a body that has bands; and the power made at each
+/// body's interface, Σ m e_i with e_i the particles' [`BodyParticles::exchange`].
 ///
 /// Summed in particle order, one thread: the same state gives the same bits for any thread
 /// count (a restart is exact), and a body's few thousand particles cost microseconds.
@@ -20,8 +23,10 @@ pub(crate) fn sum(table: &Table, mass: f64, parts: &BodyParticles, coms: &[DVec3
     let Sums {
         wrenches: out,
         bands,
+        made,
     } = out;
     out.fill(Wrench::ZERO);
+    made.fill(0.0);
     for b in bands.iter_mut() {
         b.fill(DVec3::ZERO);
     }
@@ -36,6 +41,7 @@ pub(crate) fn sum(table: &Table, mass: f64, parts: &BodyParticles, coms: &[DVec3
         let w = &mut out[slot.body as usize];
         w.force += f;
         w.torque += r.cross(f);
+        made[slot.body as usize] += parts.exchange[i] as f64 * mass;
         if let Some(k) = slot.band {
             bands[slot.body as usize][k as usize] += f;
         }

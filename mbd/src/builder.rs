@@ -12,7 +12,7 @@ use rapier3d_f64::prelude::*;
 
 /// Builds a [`BodyGraph`]: add bodies, then the elements that hold and load them.
 pub struct GraphBuilder {
-    core: Core,
+    pub(crate) core: Core,
     elements: Vec<Box<dyn Element>>,
 }
 
@@ -138,6 +138,13 @@ fn layout_hash(core: &Core) -> u64 {
     eat(b"|");
     for n in &core.element_names {
         eat(n.as_bytes());
+    }
+    // Contact shapes live in the snapshot's world: a graph with none hashes as before they
+    // existed, so older snapshots still restore.
+    let colliders = core.world.colliders.len();
+    if colliders > 0 {
+        eat(b"|colliders");
+        eat(&colliders.to_le_bytes());
     }
     h
 }

@@ -86,11 +86,13 @@ pub fn coupler(built: &Built) -> Result<Option<Coupler>, SceneError> {
     };
     let mut g = BodyGraph::builder(config);
     let mut attachments = vec![];
+    let mut ids = vec![];
     for (i, b) in scene.bodies.iter().enumerate() {
         let mass = mass_props(b, scene.dim);
         let id = g
             .add_body(BodySpec::new(b.name.clone(), mass))
             .map_err(|e| err(i, e))?;
+        ids.push(id);
         let site = JointSite {
             name: format!("{}.joint", b.name),
             body: id,
@@ -117,13 +119,17 @@ pub fn coupler(built: &Built) -> Result<Option<Coupler>, SceneError> {
             bands: b.load_bands.clone(),
         });
     }
+    crate::contact::add(scene, &mut g, &ids).map_err(|e| SceneError::Range {
+        field: "bodies".into(),
+        value: e.to_string(),
+        allowed: "contact shapes the multibody solver accepts".into(),
+    })?;
     let c = &scene.coupling;
     let config = CouplingConfig {
         period_fraction: c.period_fraction,
         energy_every: c.energy_every,
         energy_tolerance: c.energy_tolerance,
-        // An inlet puts in energy the watch cannot count.
-        energy_watch: c.energy_watch && built.open.is_none(),
+        energy_watch: c.energy_watch,
     };
     Coupler::new(g.build(), attachments, &built.model, config)
         .map(Some)

@@ -40,6 +40,14 @@ impl Estimate {
         for (i, b) in scene.bodies.iter().enumerate() {
             parts.push(part(format!("bodies[{i}].shape"), shape(scene, &b.shape)));
         }
+        if let Some(z) = &scene.inlet {
+            let n = buffer(scene, z.layers, z.bed, z.z_max, z.y);
+            parts.push(part("inlet".into(), n));
+        }
+        if let Some(z) = &scene.outlet {
+            let n = buffer(scene, z.layers, z.bed, z.z_max, z.y);
+            parts.push(part("outlet".into(), n));
+        }
         let particles = parts
             .iter()
             .fold(0u128, |s, p| s.saturating_add(p.particles));
@@ -274,6 +282,27 @@ fn cylinder(
 
 /// Cells of the neighbour grid (cell width 2h/REACH) over the scene's domain, or over the
 /// bounding box of its shapes grown as the build grows it.
+/// The most particles an open boundary's buffer holds: `layers` on every row of its lattice,
+/// from the bed to `z_max` and across its lateral range (the domain's when not given).
+fn buffer(scene: &Scene, layers: u32, bed: f64, z_max: f64, y: Option<[f64; 2]>) -> u128 {
+    let dp = scene.dp;
+    let rows_z = count(bed, z_max, dp);
+    let rows_y = if scene.dim == 3 {
+        let [lo, hi] = y.unwrap_or_else(|| {
+            let h = scene.physics.smoothing_length(scene.dim, dp);
+            let (min, max) = match &scene.domain {
+                Some(d) => (d.min, d.max),
+                None => bounds(scene, 2.0 * h),
+            };
+            [min[1], max[1]]
+        });
+        count(lo, hi, dp).max(1)
+    } else {
+        1
+    };
+    product(&[rows_z, rows_y, layers as u128])
+}
+
 fn grid_cells(scene: &Scene) -> f64 {
     let dp = scene.dp;
     let ph = &scene.physics;
@@ -368,6 +397,44 @@ mod tests {
                 assert_eq!(p.particles, b.len() as u128, "{name} {}", p.field);
             }
         }
+    }
+
+    /// An open boundary's buffer is counted as its full lattice: at least what the build
+    /// places (rows up to the still water), at most three times it (z_max is at most two
+    /// depths above the still water).
+    #[test]
+    fn the_estimate_counts_open_boundary_buffers() {
+        let mut seen = 0;
+        for (name, _) in crate::builtin::SCENES {
+            let scene = crate::builtin::resolve(name).unwrap();
+            if scene.inlet.is_none() && scene.outlet.is_none() {
+                continue;
+            }
+            let e = Estimate::of(&scene);
+            if e.particles > 300_000 {
+                continue; // the paper's flumes at their own dp: too large to build here
+            }
+            seen += 1;
+            let counted: u128 = e
+                .parts
+                .iter()
+                .filter(|p| p.field == "inlet" || p.field == "outlet")
+                .map(|p| p.particles)
+                .sum();
+            let built = crate::build::build(&scene, None).unwrap();
+            let placed = built
+                .state
+                .particles
+                .kind
+                .iter()
+                .filter(|k| **k == sph_core::Kind::Buffer)
+                .count() as u128;
+            assert!(
+                counted >= placed && counted <= 3 * placed,
+                "{name}: counted {counted}, placed {placed}"
+            );
+        }
+        assert!(seen > 0, "no built-in scene has an open boundary");
     }
 
     /// A cube of water of side `a` in a tank twice as high.

@@ -14,6 +14,7 @@ pub mod build;
 pub mod builtin;
 pub mod check;
 pub mod checkpoint;
+mod contact;
 pub mod estimate;
 pub mod gauges;
 pub mod geometry;

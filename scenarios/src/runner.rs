@@ -243,7 +243,8 @@ impl Stats {
             bodies: records
                 .bodies
                 .iter()
-                .map(|(n, r)| crate::summary::BodySummary::of(n, r, sim.bodies()))
+                .enumerate()
+                .map(|(k, (n, r))| crate::summary::BodySummary::of(n, k, r, sim.bodies()))
                 .collect(),
         }
     }

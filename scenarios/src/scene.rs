@@ -352,6 +352,24 @@ pub struct Body {
     /// (the load on a part of the body: e.g. above and below the still-water level).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub load_bands: Vec<f64>,
+    /// Contact with the walls and with the other bodies that have it (rapier's contact solver);
+    /// absent: the body passes through walls and bodies, as the fluid never lets it near them
+    /// in most scenes.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub contact: Option<Contact>,
+}
+
+/// How a body touches walls and other bodies. A touching pair slides and bounces with the
+/// larger of the two values (walls take the body's).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Contact {
+    /// Coulomb friction coefficient (≥ 0).
+    #[serde(default)]
+    pub friction: f64,
+    /// Ratio of separation to approach speed in a normal impact, 0 to 1.
+    #[serde(default)]
+    pub restitution: f64,
 }
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -391,12 +409,13 @@ pub struct Coupling {
     pub period_fraction: f64,
     /// Substeps of the body solver per fluid step (half-step).
     pub substeps: u32,
-    /// Stop the run when the energy of fluid and bodies grows with no work put in.
+    /// Stop the run when a free or jointed body's interface with the fluid makes energy (the
+    /// loads' work on the body above what the fluid gave up), the sign of an unstable coupling.
     pub energy_watch: bool,
     /// Steps between energy checks.
     pub energy_every: u64,
-    /// The energy gain that stops the run (J; J/m in 2-D); default: the bodies' initial kinetic
-    /// and spring energy plus Σ m|g|dp.
+    /// The energy made at one body's interface that stops the run (J; J/m in 2-D); default: the
+    /// bodies' initial kinetic and spring energy plus that body's m|g|dp.
     pub energy_tolerance: Option<f64>,
 }
 

@@ -73,12 +73,19 @@ pub struct BodySummary {
     pub angle_max: f64,
     /// Largest excursion of the centre of mass from its start (m).
     pub displacement_max: f64,
-    /// Largest energy gain without input the watch saw (J; J/m in 2-D).
+    /// Largest energy the watch saw made at this body's interface with the fluid, above its
+    /// lowest point so far (J; J/m in 2-D); 0 for bodies it does not judge.
     pub energy_gain_max: f64,
 }
 
 impl BodySummary {
-    pub fn of(name: &str, r: &[coupling::BodyRecord], c: Option<&coupling::Coupler>) -> Self {
+    /// Body `k` of the coupling `c`, with its records `r`.
+    pub fn of(
+        name: &str,
+        k: usize,
+        r: &[coupling::BodyRecord],
+        c: Option<&coupling::Coupler>,
+    ) -> Self {
         let start = r.first().map(|r| r.com);
         BodySummary {
             name: name.to_string(),
@@ -95,7 +102,9 @@ impl BodySummary {
                 .iter()
                 .map(|r| start.map_or(0.0, |s| (r.com - s).length()))
                 .fold(0.0, f64::max),
-            energy_gain_max: c.map_or(0.0, |c| c.watch().max_gain),
+            energy_gain_max: c
+                .and_then(|c| c.watch().peaks.get(k).copied())
+                .unwrap_or(0.0),
         }
     }
 }

@@ -59,6 +59,20 @@ pub(crate) fn bodies(s: &Scene) -> Result<(), SceneError> {
         b.joint.validate(&at)?;
         load_bands(&at, &b.load_bands)?;
         moorings(&at, b)?;
+        if let Some(c) = &b.contact {
+            range(
+                format!("{at}.contact.friction"),
+                c.friction,
+                (0.0..=10.0).contains(&c.friction),
+                "0 to 10 (a Coulomb coefficient)",
+            )?;
+            range(
+                format!("{at}.contact.restitution"),
+                c.restitution,
+                (0.0..=1.0).contains(&c.restitution),
+                "0 (no bounce) to 1 (elastic)",
+            )?;
+        }
     }
     coupling(&s.coupling)
 }

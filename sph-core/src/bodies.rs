@@ -39,6 +39,10 @@ pub struct BodyParticles {
     pub vel: Vec<[f32; 3]>,
     /// Acceleration the fluid exerts on each (m/s²); the load is the particle mass times it.
     pub ace: Vec<[f32; 3]>,
+    /// Σ_b a_ab·(v_a − v_b) over each one's fluid neighbours b (W/kg): the particle mass times
+    /// it is the power its pair forces create at the interface, what the body gains less what
+    /// the fluid gives up (see [`Deriv::exchange`](crate::interact::Deriv::exchange)).
+    pub exchange: Vec<f32>,
 }
 
 impl BodyParticles {
@@ -73,13 +77,9 @@ pub trait BodyMotion {
         parts: &mut BodyParticles,
     ) -> Result<(), BodyFailure>;
 
-    /// The step is accepted at `time`; may still refuse it (energy that grew without input).
-    /// `fluid_energy` gives the fluid's mechanical energy now, computed only when asked.
-    fn finish(
-        &mut self,
-        time: f64,
-        fluid_energy: &mut dyn FnMut() -> f64,
-    ) -> Result<(), BodyFailure>;
+    /// The step is accepted at `time`; may still refuse it (energy made at a fluid–body
+    /// interface).
+    fn finish(&mut self, time: f64) -> Result<(), BodyFailure>;
 
     /// The step was refused: back to the state at its start.
     fn rollback(&mut self);

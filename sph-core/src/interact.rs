@@ -19,6 +19,10 @@ pub struct Deriv {
     pub visc: f32,
     /// Pairs closer than 2h that this particle evaluated.
     pub pairs: u32,
+    /// Body particles: Σ_b a_ab·(v_a − v_b) over the fluid neighbours b, the power per unit
+    /// mass that their pair forces create (> 0) or dissipate (< 0) between the two sides: the
+    /// body gains m a_ab·v_a, the fluid m a_ab·(−v_b). 0 for every other particle.
+    pub exchange: f32,
 }
 
 /// Candidates filtered per pass of the pair loop.
@@ -258,6 +262,7 @@ fn pair_sum<const BODY: bool>(
     let mut drho_d = 0.0f32;
     let mut visc = 0.0f32;
     let mut pairs = 0u32;
+    let mut exchange = 0.0f32;
     for &(start, end, s) in ranges.as_slice() {
         let s = shift32(s);
         let (ox, oy, oz) = (xa[0] - s[0], xa[1] - s[1], xa[2] - s[2]);
@@ -286,6 +291,7 @@ fn pair_sum<const BODY: bool>(
                 let vb = pb.v;
                 let rhob = pb.rho;
                 let (vx, vy, vz) = (va[0] - vb[0], va[1] - vb[1], va[2] - vb[2]);
+                let slip = [vx, vy, vz];
                 let vr = vx * rx + vy * ry + vz * rz;
                 // Continuity: ρ_a Σ V_b v_ab·∇W, with ∇W = F r.
                 drho_v += pb.vol * vr * f;
@@ -318,12 +324,18 @@ fn pair_sum<const BODY: bool>(
                 acc[0] += scal * rx;
                 acc[1] += scal * ry;
                 acc[2] += scal * rz;
+                let mut lam = 0.0;
                 if c.four_nu != 0.0 {
                     // Lo and Shao (2002) laminar term.
-                    let lam = c.mass * c.four_nu * f * r2 * inv_r2e / (rhoa + rhob);
+                    lam = c.mass * c.four_nu * f * r2 * inv_r2e / (rhoa + rhob);
                     acc[0] += lam * vx;
                     acc[1] += lam * vy;
                     acc[2] += lam * vz;
+                }
+                if BODY {
+                    let along = rx * slip[0] + ry * slip[1] + rz * slip[2];
+                    let across = vx * slip[0] + vy * slip[1] + vz * slip[2];
+                    exchange += scal * along + lam * across;
                 }
             }
         }
@@ -334,6 +346,7 @@ fn pair_sum<const BODY: bool>(
         drho: rhoa * drho_v + c.diff * drho_d,
         visc,
         pairs,
+        exchange,
     }
 }
 
@@ -371,5 +384,6 @@ fn dbc_wall(c: &PairConsts, pk: &[Packed], ranges: &Ranges, a: usize) -> Deriv {
         drho: pa.rho * drho,
         visc,
         pairs,
+        exchange: 0.0,
     }
 }

@@ -56,8 +56,7 @@ pub fn step(
         .or_else(|| dt_collapse(model, c, p, dt_next, time, state.step + 1))
         .or_else(|| {
             let b = bodies.as_deref_mut()?;
-            let mut energy = || crate::energy::fluid_energy(model, p);
-            b.finish(time, &mut energy).err().map(fail)
+            b.finish(time).err().map(fail)
         });
     if let Some(e) = failure {
         if let Some(b) = bodies {

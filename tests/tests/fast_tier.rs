@@ -23,6 +23,7 @@ macro_rules! fast {
 fast! {
     diffusion => "diffusion",
     still_water => "still-water",
+    soak => "soak",
     dam_break => "dam-break",
     restart => "restart",
     stability => "stability",
@@ -41,6 +42,7 @@ fast! {
     flume_level_control => "waves-level-control",
     flume_focused => "waves-focused",
     body_stability => "body-stability",
+    watch_moving_water => "watch-moving-water",
     hinged_cylinder_still => "hinged-cylinder-still",
     piston => "piston",
     open_still => "open-still",

@@ -174,6 +174,11 @@ impl Compute for Cpu {
             idx.iter()
                 .map(|&i| d.get(i as usize).map_or([0.0; 3], |d| d.ace)),
         );
+        b.exchange.clear();
+        b.exchange.extend(
+            idx.iter()
+                .map(|&i| d.get(i as usize).map_or(0.0, |d| d.exchange)),
+        );
         b
     }
 

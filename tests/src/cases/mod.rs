@@ -17,8 +17,10 @@ mod open_still;
 mod piston;
 mod plate_bands;
 mod restart;
+mod soak;
 mod stability;
 mod still_water;
+mod watch_moving_water;
 pub mod waves_3d_periodic;
 mod waves_focused;
 mod waves_regular;
@@ -44,6 +46,7 @@ pub fn all() -> Vec<Case> {
     vec![
         diffusion::CASE,
         still_water::CASE,
+        soak::CASE,
         dam_break::CASE,
         restart::CASE,
         stability::CASE,
@@ -55,6 +58,7 @@ pub fn all() -> Vec<Case> {
         floating::CASE_2D,
         floating::CASE_3D,
         body_stability::CASE,
+        watch_moving_water::CASE,
         hinged_cylinder::CASE,
         piston::CASE,
         waves_regular::CASE_H005,

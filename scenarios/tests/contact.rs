@@ -1,0 +1,114 @@
+//! Bodies that touch walls and each other, in water, from scene files.
+//!
+//! References: statics and Coulomb's law. A box denser than water sinks and must come to rest
+//! on the bed with its bottom face on the bed's surface (the particles of both one dp apart):
+//! its centre at the bed plus half its height, within dp/4 (a quarter of the particle
+//! spacing: rapier lets contacts overlap by about a millimetre, dp is 20 mm here). Without
+//! `contact` the same box sinks through the bed, since the fluid's particles are all that hold
+//! a body and none get under it. Two boxes dropped one above the other come to rest stacked,
+//! neither passing into the other by more than dp/4.
+
+use scenarios::runner::{run, RunOptions, RunResult};
+use scenarios::scene::Scene;
+
+const DP: f64 = 0.02;
+
+fn tank_with(bodies: serde_json::Value) -> Scene {
+    let text = serde_json::json!({
+        "format": 1, "name": "contact", "dim": 2, "dp": DP, "end_time": 1.0,
+        "physics": { "eos": "tait", "coefsound": 20, "coefh": 1.5, "cfl": 0.2, "alpha": 0.1,
+                     "diffusion": "fourtakas", "delta": 0.1, "walls": "mdbc" },
+        "fluid": [{ "box": { "min": [0, 0, 0], "max": [0.6, 0, 0.3] } }],
+        "walls": [{ "tank": { "min": [0, 0, 0], "max": [0.6, 0, 0.5], "layers": 4 } }],
+        "bodies": bodies,
+        "output": { "gauge_interval": 0.01 }
+    });
+    scenarios::validate::parse(&text.to_string()).expect("a valid scene")
+}
+
+fn dense_box(name: &str, x: f64, z: f64, contact: bool) -> serde_json::Value {
+    let mut b = serde_json::json!({
+        "name": name,
+        "shape": { "box": { "min": [x - 0.05, 0, z - 0.05], "max": [x + 0.05, 0, z + 0.05] } },
+        "mass": { "density": 2500 },
+        "joint": { "free": {} }
+    });
+    if contact {
+        b["contact"] = serde_json::json!({ "friction": 0.3 });
+    }
+    b
+}
+
+fn run_scene(s: &Scene, until: f64, tag: &str) -> RunResult {
+    let out = std::env::temp_dir().join(format!("spindrift-contact-{tag}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&out);
+    let built = scenarios::build::build(s, None).expect("builds");
+    let opts = RunOptions {
+        out: out.clone(),
+        until: Some(until),
+        vtk: false,
+    };
+    let r = run(built, None, &opts).expect("runs");
+    let _ = std::fs::remove_dir_all(&out);
+    r
+}
+
+fn final_z(r: &RunResult, name: &str) -> f64 {
+    let rec = &r.bodies.iter().find(|b| b.0 == name).expect("body").1;
+    rec.last().expect("records").com.z
+}
+
+#[test]
+fn a_dense_box_rests_on_the_bed_and_without_contact_sinks_through() {
+    let s = tank_with(serde_json::json!([dense_box("box", 0.3, 0.12, true)]));
+    let r = run_scene(&s, 0.8, "rest");
+    assert!(r.instability.is_none(), "{:?}", r.instability);
+    let z = final_z(&r, "box");
+    println!("with contact: centre at z = {z:.5} m (the bed + 0.05 m)");
+    assert!(
+        (z - 0.05).abs() < DP / 4.0,
+        "centre at z = {z}, the bed + 0.05 m"
+    );
+
+    let s = tank_with(serde_json::json!([dense_box("box", 0.3, 0.12, false)]));
+    let r = run_scene(&s, 0.8, "sink");
+    let z = final_z(&r, "box");
+    println!("without contact: centre at z = {z:.5} m");
+    assert!(z < 0.05 - DP, "without contact the box stays up at z = {z}");
+}
+
+#[test]
+fn two_boxes_come_to_rest_stacked() {
+    let s = tank_with(serde_json::json!([
+        dense_box("lower", 0.3, 0.08, true),
+        dense_box("upper", 0.3, 0.22, true),
+    ]));
+    let r = run_scene(&s, 1.0, "stack");
+    assert!(r.instability.is_none(), "{:?}", r.instability);
+    let (lo, up) = (final_z(&r, "lower"), final_z(&r, "upper"));
+    println!("stacked: centres at z = {lo:.5} and {up:.5} m (0.05 and 0.15)");
+    assert!((lo - 0.05).abs() < DP / 4.0, "lower centre at z = {lo}");
+    assert!(
+        (up - 0.15).abs() < DP / 4.0,
+        "upper centre at z = {up}, on the lower"
+    );
+}
+
+#[test]
+fn a_bad_friction_is_refused_naming_the_field() {
+    let mut b = dense_box("box", 0.3, 0.12, true);
+    b["contact"]["friction"] = serde_json::json!(-1.0);
+    let text = serde_json::json!({
+        "format": 1, "name": "bad", "dim": 2, "dp": DP, "end_time": 1.0,
+        "fluid": [{ "box": { "min": [0, 0, 0], "max": [0.6, 0, 0.3] } }],
+        "walls": [{ "tank": { "min": [0, 0, 0], "max": [0.6, 0, 0.5] } }],
+        "bodies": [b]
+    });
+    let e = scenarios::validate::parse(&text.to_string())
+        .expect_err("refused")
+        .to_string();
+    assert!(
+        e.contains("bodies[0].contact.friction") && e.contains("-1"),
+        "{e}"
+    );
+}
