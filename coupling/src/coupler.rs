@@ -102,15 +102,14 @@ impl Coupler {
             f64::INFINITY
         };
         // Fixed and prescribed bodies have no dynamics to go unstable: only free or jointed
-        // bodies are watched.
+        // bodies are watched, and only those thicker than the kernel's reach: the water on
+        // both faces of a thinner one loads the same particles, and its books rise with no
+        // instability (a hinged cylinder three particles across in waves booked 70% of its
+        // limit).
         let watched: Vec<bool> = bodies
             .iter()
-            .map(|&b| {
-                !matches!(
-                    graph.support(b),
-                    Some((Support::Fixed | Support::Kinematic, _))
-                )
-            })
+            .zip(&attachments)
+            .map(|(&b, a)| moves(&graph, b) && thickness(a, model) >= 2.0 * model.h)
             .collect();
         let e = graph.energy();
         let tolerances = attachments
@@ -162,6 +161,17 @@ impl Coupler {
 
     pub fn watch(&self) -> &EnergyWatch {
         &self.watch
+    }
+
+    /// The free or jointed bodies the energy watch does not judge, being thinner than the
+    /// kernel's reach (2h), by name.
+    pub fn unwatched(&self) -> Vec<String> {
+        self.bodies
+            .iter()
+            .enumerate()
+            .filter(|&(k, &b)| moves(&self.graph, b) && !self.watch.watched[k])
+            .map(|(_, &b)| self.graph.body_name(b).to_string())
+            .collect()
     }
 
     /// The body names, in report order.
@@ -310,22 +320,43 @@ impl Coupler {
     }
 }
 
-/// The area a body covers in plan (x, y; its length in 2-D), from its particles' reference
-/// positions, each standing for a dp square.
+/// A body's extent along axis k, from its particles' reference positions, each standing for
+/// a dp cube.
+fn extent(a: &Attachment, model: &Model, k: usize) -> f64 {
+    let (lo, hi) = a
+        .particles
+        .iter()
+        .fold((f64::MAX, f64::MIN), |(lo, hi), p| {
+            (lo.min(p.reference[k]), hi.max(p.reference[k]))
+        });
+    (hi - lo).max(0.0) + model.dp
+}
+
+/// The area a body covers in plan (x, y; its length in 2-D).
 fn plan_area(a: &Attachment, model: &Model) -> f64 {
-    let extent = |k: usize| {
-        let (lo, hi) = a
-            .particles
-            .iter()
-            .fold((f64::MAX, f64::MIN), |(lo, hi), p| {
-                (lo.min(p.reference[k]), hi.max(p.reference[k]))
-            });
-        (hi - lo).max(0.0) + model.dp
-    };
     match model.dim {
-        sph_core::Dim::Two => extent(0),
-        sph_core::Dim::Three => extent(0) * extent(1),
+        sph_core::Dim::Two => extent(a, model, 0),
+        sph_core::Dim::Three => extent(a, model, 0) * extent(a, model, 1),
     }
+}
+
+/// A body's smallest extent along the axes (x and z in 2-D).
+fn thickness(a: &Attachment, model: &Model) -> f64 {
+    let axes: &[usize] = match model.dim {
+        sph_core::Dim::Two => &[0, 2],
+        sph_core::Dim::Three => &[0, 1, 2],
+    };
+    axes.iter()
+        .map(|&k| extent(a, model, k))
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// Free and jointed bodies move under the loads; fixed and prescribed ones cannot go unstable.
+fn moves(graph: &BodyGraph, b: BodyId) -> bool {
+    !matches!(
+        graph.support(b),
+        Some((Support::Fixed | Support::Kinematic, _))
+    )
 }
 
 /// Each body has particles, all of them boundary particles, and band edges that make bands.

@@ -204,6 +204,15 @@ impl Stats {
         instability: Option<&Instability>,
     ) -> Summary {
         let (scene, model, state) = (&built.scene, sim.model(), sim.state());
+        let thin = sim.bodies().map_or(vec![], |c| c.unwatched());
+        if !thin.is_empty() && scene.coupling.energy_watch {
+            warnings.push(format!(
+                "the energy watch does not judge {}: thinner than the kernel's reach 2h = {:.4} m, \
+                 so the water on both faces loads the same particles (a finer dp resolves it)",
+                thin.join(", "),
+                2.0 * model.h
+            ));
+        }
         if state.removed_out_of_domain > 0 {
             warnings.push(format!(
                 "{} particles left the domain and were removed (first at t = {:.4} s)",

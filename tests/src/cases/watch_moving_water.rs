@@ -1,22 +1,23 @@
 //! The energy watch never stops a run because the water moves on its own.
 //!
 //! Two 2-D scenes:
-//! - a light plate (50 kg/m³) hinged at its centre on a 3.7 Hz spring, swinging in the air
-//!   0.4 m above the 1 × 2 m column of `dambreak-2d` while the column collapses below it. It
+//! - a light block (0.2 m square, 10 kg/m³) hinged at its centre on a 3.7 Hz spring,
+//!   swinging in the air 0.4 m above the 1 × 2 m column of `dambreak-2d` while the column
+//!   collapses below it. It
 //!   touches no water, so its swing is the analytic one, f = √(k/I)/2π with k = (2πf)²I, and the
 //!   run must reach its end. The water's own energy rises here by more than the previous watch
 //!   (fluid plus bodies against the bodies' initial energy plus Σ m|g|dp) allowed: that watch
 //!   stopped this run;
-//! - a vertical flap (2,000 kg/m³) hinged at its foot at x = 0.40 m on a 4 Hz spring in the tank
+//! - a vertical flap (6 cm thick, 2,000 kg/m³) hinged at its foot at x = 0.40 m on a 4 Hz spring in the tank
 //!   of `dambreak-column-2d`, struck by the surge: it must run to its end with the energy made
 //!   at its interface well inside the watch's limit.
 //!
 //! The whole-system energy rise is reported beside the previous watch's limit for both.
 //!
-//! The flap is 4 cm thick, 4 dp at the fast tier's dp: at dp 0.0146 m (2.7 dp) the kernel
-//! reaches through it, the water on both faces loads the same particles, and its books rose by
-//! a quarter of the limit (measured); a body needs to be thicker than 2h for its loads to mean
-//! what they say.
+//! Both bodies are thicker than the kernel's reach 2h, so the watch judges them (checked: a
+//! thinner body is not judged, with a warning in the summary). A 4 cm flap at dp 0.0146 m
+//! (2.7 dp, under 2h) booked a quarter of its limit with no instability: the water on both
+//! faces loads the same particles.
 
 use super::Case;
 use crate::bodies::{period, records, up_crossings};
@@ -30,14 +31,14 @@ use scenarios::simulation::Simulation;
 pub const CASE: Case = Case {
     name: "watch-moving-water",
     title: "Energy watch with water moving on its own",
-    reference: "a spring-hinged plate's analytic frequency √(k/I)/2π; the watch's contract",
+    reference: "a spring-hinged block's analytic frequency √(k/I)/2π; the watch's contract",
     page: "bodies.md",
-    fast: "plate in air: dp 0.04 m, 0.6 s, 3.7 Hz ± 0.5%; flap struck by the surge: dp 0.01 m, 0.4 s, runs",
-    full: "plate: dp 0.02 m, 2 s; flap: dp 0.0073 m (the dam-break case's), 1.5 s; the same bounds",
+    fast: "block in air: dp 0.04 m, 0.6 s, 3.7 Hz ± 0.5%; flap struck by the surge: dp 0.01 m, 0.4 s, runs",
+    full: "block: dp 0.02 m, 2 s; flap: dp 0.0073 m (the dam-break case's), 1.5 s; the same bounds",
     run,
 };
 
-const PLATE_HZ: f64 = 3.7;
+const BLOCK_HZ: f64 = 3.7;
 
 /// The whole-system energy the previous watch judged: its largest rise over the start, and
 /// that watch's limit (the bodies' kinetic and spring energy plus Σ m|g|dp, taken at the
@@ -94,21 +95,22 @@ fn hinged(name: &str, shape: Wall, point: [f64; 3], hz: f64, density: f64, angle
     b
 }
 
-fn plate_scene() -> Scene {
+fn block_scene() -> Scene {
     let mut s = crate::builtin("dambreak-2d");
-    // 0.2 × 0.06 m, 0.4 m above the 2 m column's top: dry while the column falls away.
+    // 0.2 m square, 0.4 m above the 2 m column's top: dry while the column falls away; wider
+    // than the kernel's reach (2h = 0.17 m at dp 0.04 m), so the watch judges it.
     let shape = Wall::Box {
         min: [0.1, 0.0, 2.4],
-        max: [0.3, 0.0, 2.46],
+        max: [0.3, 0.0, 2.6],
         layers: None,
         dry_faces: vec![],
     };
     s.bodies = vec![hinged(
-        "plate",
+        "block",
         shape,
-        [0.2, 0.0, 2.43],
-        PLATE_HZ,
-        50.0,
+        [0.2, 0.0, 2.5],
+        BLOCK_HZ,
+        10.0,
         0.05,
     )];
     s
@@ -116,10 +118,11 @@ fn plate_scene() -> Scene {
 
 fn flap_scene() -> Scene {
     let mut s = crate::builtin("dambreak-column-2d");
-    // 4 cm thick, 16 cm tall, 2 cm above the bed, in the surge's path.
+    // 6 cm thick (2h is 4.2 cm at dp 0.01 m), 16 cm tall, 2 cm above the bed, in the surge's
+    // path.
     let shape = Wall::Box {
-        min: [0.38, 0.0, 0.02],
-        max: [0.42, 0.0, 0.18],
+        min: [0.37, 0.0, 0.02],
+        max: [0.43, 0.0, 0.18],
         layers: None,
         dry_faces: vec![],
     };
@@ -159,6 +162,14 @@ fn runs_to_end(c: &mut Check, label: &str, o: &Outcome, until: f64) {
         o.result.state.time >= until - 1e-9 && finite,
     );
     let b = &o.result.summary.bodies[0];
+    c.holds(
+        format!("{label}: judged by the watch (thicker than 2h)"),
+        !o.result
+            .summary
+            .warnings
+            .iter()
+            .any(|w| w.contains("does not judge")),
+    );
     c.figure(
         format!("{label}: energy made at the interface, share of the watch's limit"),
         b.energy_gain_max / o.tolerance,
@@ -183,15 +194,15 @@ fn run(tier: Tier) -> CaseReport {
         "2-D dam breaks with a hinged body in the air and in the surge's path".to_string(),
     );
     let until = tier.pick(0.6, 2.0);
-    let plate = run_one(&plate_scene(), tier.pick(0.04, 0.02), until, "watch-plate");
-    runs_to_end(&mut c, "plate in air", &plate, until);
-    if plate.result.instability.is_none() {
-        let rec = records(&plate.result, "plate");
+    let block = run_one(&block_scene(), tier.pick(0.04, 0.02), until, "watch-block");
+    runs_to_end(&mut c, "block in air", &block, until);
+    if block.result.instability.is_none() {
+        let rec = records(&block.result, "block");
         let angle: Vec<(f64, f64)> = rec.iter().map(|r| (r.time, r.angle)).collect();
         let f = period(&up_crossings(&angle, 0.0, 0.0)).map_or(0.0, |t| 1.0 / t);
         c.figure(
-            "plate in air: swing frequency against √(k/I)/2π",
-            f / PLATE_HZ - 1.0,
+            "block in air: swing frequency against √(k/I)/2π",
+            f / BLOCK_HZ - 1.0,
             "",
             Bound::Abs(0.005),
         );

@@ -1,0 +1,79 @@
+//! Moving arrays to and from the device: only at start, at output times and for tests.
+
+use crate::device::Device;
+use crate::GpuError;
+use wgpu::util::DeviceExt;
+
+/// A storage buffer holding `data`, readable back.
+pub fn upload<T: bytemuck::Pod>(dev: &Device, label: &str, data: &[T]) -> wgpu::Buffer {
+    // wgpu refuses zero-sized bindings: an empty array still gets one word.
+    let bytes: &[u8] = bytemuck::cast_slice(data);
+    let contents = if bytes.is_empty() {
+        &[0u8; 4][..]
+    } else {
+        bytes
+    };
+    dev.device
+        .create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some(label),
+            contents,
+            usage: wgpu::BufferUsages::STORAGE
+                | wgpu::BufferUsages::COPY_SRC
+                | wgpu::BufferUsages::COPY_DST,
+        })
+}
+
+/// An uninitialised storage buffer of `n` elements of `T`.
+pub fn storage<T>(dev: &Device, label: &str, n: usize) -> wgpu::Buffer {
+    let size = (n * std::mem::size_of::<T>()).max(4) as u64;
+    dev.device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some(label),
+        size: size.next_multiple_of(wgpu::COPY_BUFFER_ALIGNMENT),
+        usage: wgpu::BufferUsages::STORAGE
+            | wgpu::BufferUsages::COPY_SRC
+            | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    })
+}
+
+/// The first `n` elements of `buf`, copied through a staging buffer (waits for the device).
+pub fn read_back<T: bytemuck::Pod>(
+    dev: &Device,
+    buf: &wgpu::Buffer,
+    n: usize,
+) -> Result<Vec<T>, GpuError> {
+    let size = (n * std::mem::size_of::<T>()) as u64;
+    if size == 0 {
+        return Ok(vec![]);
+    }
+    let padded = size.next_multiple_of(wgpu::COPY_BUFFER_ALIGNMENT);
+    let staging = dev.device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("read back"),
+        size: padded,
+        usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    });
+    let mut enc = dev
+        .device
+        .create_command_encoder(&wgpu::CommandEncoderDescriptor { label: None });
+    enc.copy_buffer_to_buffer(buf, 0, &staging, 0, padded);
+    dev.queue.submit([enc.finish()]);
+    let slice = staging.slice(..);
+    let (tx, rx) = std::sync::mpsc::channel();
+    slice.map_async(wgpu::MapMode::Read, move |r| {
+        let _ = tx.send(r);
+    });
+    dev.device
+        .poll(wgpu::PollType::wait_indefinitely())
+        .map_err(|e| GpuError::Device(format!("waiting for a read back: {e}")))?;
+    rx.recv()
+        .map_err(|e| GpuError::Device(format!("read back: {e}")))?
+        .map_err(|e| GpuError::Device(format!("mapping a read back: {e}")))?;
+    let view = slice
+        .get_mapped_range()
+        .map_err(|e| GpuError::Device(format!("read back range: {e}")))?;
+    let out = bytemuck::cast_slice::<u8, T>(&view[..size as usize]).to_vec();
+    drop(view);
+    staging.unmap();
+    Ok(out)
+}

@@ -1,0 +1,88 @@
+//! The device's binning and sort against the CPU backend's stable counting sort (sph-core's
+//! Grid::sort), on a 2-D dam break, a 3-D dam break with an obstacle, and a 3-D tank periodic
+//! in y, each with its particles shuffled, some moved out of the domain and, across a periodic
+//! side, some moved one period over.
+//!
+//! Reference: the CPU sort. The cell ranges and the permutation must be identical: the device
+//! bins f32 positions relative to the origin, the CPU f64 ones, and a particle within 1e-4 of a
+//! cell's width from a face could fall on the other side; the test counts such particles and
+//! moves them off the faces first, so any difference is the sort's.
+
+mod common;
+
+use common::{device, scene};
+use gpu::{buffer, sort::Sort, Device};
+use sph_core::Grid;
+
+fn compare(dev: &Device, name: &str, dp: f64) {
+    let built = scene(name, dp, |_| {});
+    let model = &built.model;
+    let mut p = built.state.particles.clone();
+    // A deterministic shuffle (the sort must not depend on the order it is given), and a few
+    // particles sent out of the domain (dropped by both).
+    let n = p.len();
+    let mut order: Vec<usize> = (0..n).collect();
+    let mut s = 0x9e37_79b9_u64;
+    for i in (1..n).rev() {
+        s = s
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        order.swap(i, (s >> 33) as usize % (i + 1));
+    }
+    let mut q = p.clone();
+    for (k, &i) in order.iter().enumerate() {
+        q.pos[k] = p.pos[i];
+        q.vel[k] = p.vel[i];
+        q.rho[k] = p.rho[i];
+        q.kind[k] = p.kind[i];
+        q.id[k] = p.id[i];
+    }
+    p = q;
+    for k in (0..n).step_by(997) {
+        p.pos[k][2] = model.domain.max[2] + 1.0;
+    }
+    let mut grid = Grid::new(model);
+    // Across a periodic side, some particles one period over (both sorts wrap them back).
+    let mut wrapped = 0;
+    for axis in 0..2 {
+        if grid.periodic[axis] {
+            for k in (0..n).step_by(101) {
+                p.pos[k][axis] += grid.extent[axis];
+                wrapped += 1;
+            }
+        }
+    }
+    let mut nudged = 0;
+    for x in p.pos.iter_mut() {
+        for (k, c) in x.iter_mut().enumerate() {
+            let v = (*c - grid.origin[k]) * grid.inv_cell[k];
+            if grid.inv_cell[k] > 0.0 && (v - v.round()).abs() < 1e-4 {
+                *c += 2e-4 / grid.inv_cell[k];
+                nudged += 1;
+            }
+        }
+    }
+    let (xr, _) = gpu::device_arrays(&p, grid.origin);
+    let xr = buffer::upload(dev, "xr", &xr);
+    let sorted = Sort::new(dev).run(dev, &grid, n as u32, &xr);
+    let start: Vec<u32> = buffer::read_back(dev, &sorted.start, grid.n_cells() + 1).unwrap();
+    let ids_before = p.id.clone();
+    let dropped = grid.sort(&mut p);
+    let kept = n - dropped;
+    let perm: Vec<u32> = buffer::read_back(dev, &sorted.perm, kept).unwrap();
+    assert_eq!(start, grid.start, "{name}: cell ranges");
+    let gpu_ids: Vec<u32> = perm.iter().map(|&i| ids_before[i as usize]).collect();
+    assert_eq!(gpu_ids, p.id, "{name}: permutation");
+    println!(
+        "{name}: {n} particles, {} cells, {dropped} dropped, {wrapped} wrapped, {nudged} coordinates moved off a face",
+        grid.n_cells()
+    );
+}
+
+#[test]
+fn the_device_sorts_as_the_cpu_does() {
+    let Some(dev) = device() else { return };
+    compare(&dev, "dambreak-2d", 0.02);
+    compare(&dev, "bench-3d", 0.02);
+    compare(&dev, "open-still-3d", 0.05);
+}
