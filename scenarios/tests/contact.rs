@@ -6,7 +6,9 @@
 //! spacing: rapier lets contacts overlap by about a millimetre, dp is 20 mm here). Without
 //! `contact` the same box sinks through the bed, since the fluid's particles are all that hold
 //! a body and none get under it. Two boxes dropped one above the other come to rest stacked,
-//! neither passing into the other by more than dp/4.
+//! neither passing into the other by more than dp/4. A floating box pushed at 1 m/s toward the
+//! tank's wall from 3 cm away stops at it: its face never passes the wall's by more than dp/4
+//! (without contact it goes through; from 10 cm away the water alone stops it short).
 
 use scenarios::runner::{run, RunOptions, RunResult};
 use scenarios::scene::Scene;
@@ -110,5 +112,42 @@ fn a_bad_friction_is_refused_naming_the_field() {
     assert!(
         e.contains("bodies[0].contact.friction") && e.contains("-1"),
         "{e}"
+    );
+}
+
+/// The largest x the right face of a 0.1 m box reached (centre + 0.05 m).
+fn furthest_face(r: &RunResult, name: &str) -> f64 {
+    let rec = &r.bodies.iter().find(|b| b.0 == name).expect("body").1;
+    rec.iter().map(|x| x.com.x + 0.05).fold(f64::MIN, f64::max)
+}
+
+#[test]
+fn a_floating_box_pushed_to_the_wall_stops_there() {
+    let floating = |contact: bool| {
+        let mut b = serde_json::json!({
+            "name": "box",
+            "shape": { "box": { "min": [0.47, 0, 0.26], "max": [0.57, 0, 0.36] } },
+            "mass": { "density": 400 },
+            "joint": { "free": { "velocity": [1.0, 0, 0] } }
+        });
+        if contact {
+            b["contact"] = serde_json::json!({ "friction": 0.0 });
+        }
+        tank_with(serde_json::json!([b]))
+    };
+    let r = run_scene(&floating(true), 0.6, "push");
+    assert!(r.instability.is_none(), "{:?}", r.instability);
+    let face = furthest_face(&r, "box");
+    println!("with contact: the face reached x = {face:.5} m (the wall at 0.6 m)");
+    assert!(
+        face < 0.6 + DP / 4.0,
+        "the face reached x = {face}, past the wall at 0.6"
+    );
+    let r = run_scene(&floating(false), 0.6, "push-through");
+    let face = furthest_face(&r, "box");
+    println!("without contact: the face reached x = {face:.5} m");
+    assert!(
+        face > 0.6 + DP / 4.0,
+        "without contact the box stopped at x = {face}"
     );
 }

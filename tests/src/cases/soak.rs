@@ -14,14 +14,19 @@
 //! - no particle lost or outside the tank (exact);
 //! - the surface, from an elevation gauge at the centre, moves by less than dp/4 between the
 //!   first tenth of the run and the last;
-//! - the largest fluid speed at the end below 1% of √(gH).
+//! - the largest fluid speed at the end below 1% of √(gH);
+//! - resident memory flat: the process's resident set at the end within 8 MB of what it was a
+//!   tenth into the run (the gauge records kept in memory grow by about 2 MB over the full
+//!   tier); reported only in the fast tier, whose process runs other cases alongside.
 //!
 //! Fast tier: 2,000 steps; full tier: 1,000,000 steps (about two hours on two cores).
 
 use super::{completed, pct, Case};
 use crate::{series, Bound, CaseReport, Check, Tier};
 use scenarios::build::build;
+use scenarios::observe::{Observer, Progressed};
 use scenarios::scene::Scene;
+use scenarios::simulation::Simulation;
 
 pub const CASE: Case = Case {
     name: "soak",
@@ -54,6 +59,30 @@ fn scene() -> Scene {
     scenarios::validate::parse(&text.to_string()).expect("the soak scene is valid")
 }
 
+/// The process's resident set (MB), from /proc (None elsewhere).
+fn resident_mb() -> Option<f64> {
+    let status = std::fs::read_to_string("/proc/self/status").ok()?;
+    let line = status.lines().find(|l| l.starts_with("VmRSS:"))?;
+    let kb: f64 = line.split_whitespace().nth(1)?.parse().ok()?;
+    Some(kb / 1024.0)
+}
+
+/// The resident set a tenth into the run and at its end.
+struct Resident {
+    at_tenth: u64,
+    steps: u64,
+    tenth: Option<f64>,
+}
+
+impl Observer for Resident {
+    fn stepped(&mut self, _: &Simulation, _: &Progressed) {
+        self.steps += 1;
+        if self.steps == self.at_tenth {
+            self.tenth = resident_mb();
+        }
+    }
+}
+
 fn mean_over(s: &scenarios::runner::Series, t0: f64, t1: f64) -> f64 {
     let v: Vec<f64> = s
         .iter()
@@ -80,7 +109,17 @@ fn run(tier: Tier) -> CaseReport {
         ),
     );
     let opts = crate::scratch_options("soak", until * 1.001);
-    let r = scenarios::runner::run_shown(built, None, &opts, crate::progress()).expect("run I/O");
+    let mut resident = Resident {
+        at_tenth: steps / 10,
+        steps: 0,
+        tenth: None,
+    };
+    let r =
+        scenarios::runner::run_observed(built, None, &opts, &mut [&mut resident]).expect("run I/O");
+    let grown = resident
+        .tenth
+        .zip(resident_mb())
+        .map_or(f64::NAN, |(a, b)| b - a);
     if !completed(&mut c, &r) {
         return c.finish();
     }
@@ -140,6 +179,12 @@ fn run(tier: Tier) -> CaseReport {
         drift / DP,
         "dp",
         Bound::Abs(0.25),
+    );
+    c.figure(
+        "resident memory at the end minus a tenth into the run",
+        grown,
+        "MB",
+        tier.pick(Bound::Report, Bound::AtMost(8.0)),
     );
     c.figure(
         "largest fluid speed at the end / √(gH)",
