@@ -5,9 +5,9 @@
 //! CPU emulation such as Mesa's lavapipe in CI, where it is tested for correctness, not speed).
 //!
 //! What exists: opening a device ([`Device`]), moving arrays ([`buffer`]), and the first
-//! stages, each checked against the CPU backend's result: binning and sorting by cell
-//! ([`sort`], on [`scan`]), and the equation of state with the packed neighbour records
-//! ([`pack`]). The rest of the step follows the same pattern.
+//! stages, each checked against the CPU backend's result: binning, sorting and reordering by
+//! cell with the fluid counts ([`sort`], on [`scan`]), and the equation of state with the
+//! packed neighbour records ([`pack`]). The rest of the step follows the same pattern.
 //!
 //! Positions on the device are f32 relative to the domain origin, as the CPU backend's pair
 //! loop already reads them (0.5 µm in a 6 m flume); the integration's f64 positions stay with

@@ -14,12 +14,16 @@ const SCATTER: &str = concat!(
     include_str!("sort/scatter.wgsl")
 );
 const ORDER: &str = concat!(include_str!("count.wgsl"), include_str!("sort/order.wgsl"));
+const GATHER: &str = concat!(include_str!("count.wgsl"), include_str!("sort/gather.wgsl"));
+const FLUID: &str = concat!(include_str!("count.wgsl"), include_str!("sort/fluid.wgsl"));
 
 pub struct Sort {
     bin: Kernel,
     scan: Scan,
     scatter: Kernel,
     order: Kernel,
+    gather: Kernel,
+    fluid: Kernel,
 }
 
 /// What a sort leaves on the device.
@@ -32,6 +36,14 @@ pub struct Sorted {
     pub perm: wgpu::Buffer,
 }
 
+/// The particle arrays in cell order, and the fluid particles before each index.
+pub struct Reordered {
+    pub xr: wgpu::Buffer,
+    pub vk: wgpu::Buffer,
+    /// Length kept + 1: `fluid_before[j] − fluid_before[i]` fluid particles in i..j.
+    pub fluid_before: wgpu::Buffer,
+}
+
 impl Sort {
     pub fn new(dev: &Device) -> Self {
         Sort {
@@ -39,6 +51,8 @@ impl Sort {
             scan: Scan::new(dev),
             scatter: Kernel::new(dev, "scatter", SCATTER, "main", 64),
             order: Kernel::new(dev, "order", ORDER, "main", 64),
+            gather: Kernel::new(dev, "gather", GATHER, "main", 64),
+            fluid: Kernel::new(dev, "fluid", FLUID, "main", 64),
         }
     }
 
@@ -71,5 +85,35 @@ impl Sort {
             .record(dev, &mut enc, ncell, &[], &[&start, &perm]);
         submit(dev, enc);
         Sorted { cell, start, perm }
+    }
+
+    /// Reorders `xr` and `vk` by `sorted`'s permutation (the `kept` particles inside the
+    /// domain) and counts the fluid before each index.
+    pub fn reorder(
+        &self,
+        dev: &Device,
+        sorted: &Sorted,
+        kept: u32,
+        xr: &wgpu::Buffer,
+        vk: &wgpu::Buffer,
+    ) -> Reordered {
+        let out_xr = buffer::storage::<[f32; 4]>(dev, "xr sorted", kept as usize);
+        let out_vk = buffer::storage::<[f32; 4]>(dev, "vk sorted", kept as usize);
+        let fluid_before = buffer::storage::<u32>(dev, "fluid before", kept as usize + 1);
+        let mut enc = encoder(dev, "reorder");
+        let perm = &sorted.perm;
+        self.gather
+            .record(dev, &mut enc, kept, &[], &[perm, xr, &out_xr]);
+        self.gather
+            .record(dev, &mut enc, kept, &[], &[perm, vk, &out_vk]);
+        self.fluid
+            .record(dev, &mut enc, kept + 1, &[], &[&out_vk, &fluid_before]);
+        self.scan.record(dev, &mut enc, &fluid_before, kept + 1);
+        submit(dev, enc);
+        Reordered {
+            xr: out_xr,
+            vk: out_vk,
+            fluid_before,
+        }
     }
 }

@@ -3,7 +3,9 @@
 //! in y, each with its particles shuffled, some moved out of the domain and, across a periodic
 //! side, some moved one period over.
 //!
-//! Reference: the CPU sort. The cell ranges and the permutation must be identical: the device
+//! Reference: the CPU sort. The cell ranges, the permutation, the reordered arrays and the
+//! fluid counts must be identical (a wrapped coordinate within the f32 rounding of the period's
+//! length): the device
 //! bins f32 positions relative to the origin, the CPU f64 ones, and a particle within 1e-4 of a
 //! cell's width from a face could fall on the other side; the test counts such particles and
 //! moves them off the faces first, so any difference is the sort's.
@@ -62,9 +64,11 @@ fn compare(dev: &Device, name: &str, dp: f64) {
             }
         }
     }
-    let (xr, _) = gpu::device_arrays(&p, grid.origin);
+    let (xr, vk) = gpu::device_arrays(&p, grid.origin);
     let xr = buffer::upload(dev, "xr", &xr);
-    let sorted = Sort::new(dev).run(dev, &grid, n as u32, &xr);
+    let vk = buffer::upload(dev, "vk", &vk);
+    let sort = Sort::new(dev);
+    let sorted = sort.run(dev, &grid, n as u32, &xr);
     let start: Vec<u32> = buffer::read_back(dev, &sorted.start, grid.n_cells() + 1).unwrap();
     let ids_before = p.id.clone();
     let dropped = grid.sort(&mut p);
@@ -73,8 +77,44 @@ fn compare(dev: &Device, name: &str, dp: f64) {
     assert_eq!(start, grid.start, "{name}: cell ranges");
     let gpu_ids: Vec<u32> = perm.iter().map(|&i| ids_before[i as usize]).collect();
     assert_eq!(gpu_ids, p.id, "{name}: permutation");
+
+    // The arrays in cell order and the fluid counts, against the CPU's sorted particles.
+    let re = sort.reorder(dev, &sorted, kept as u32, &xr, &vk);
+    let (want_xr, want_vk) = gpu::device_arrays(&p, grid.origin);
+    let got_xr: Vec<[f32; 4]> = buffer::read_back(dev, &re.xr, kept).unwrap();
+    let got_vk: Vec<[f32; 4]> = buffer::read_back(dev, &re.vk, kept).unwrap();
+    let fluid_before: Vec<u32> = buffer::read_back(dev, &re.fluid_before, kept + 1).unwrap();
+    // A particle wrapped across a periodic side was wrapped in f32 on the device and in f64 on
+    // the host: its coordinate may differ by the rounding of a number the size of the period.
+    let tol: Vec<f64> = (0..3)
+        .map(|a| 2.0 * grid.extent[a] * f32::EPSILON as f64)
+        .collect();
+    let mut worst = 0.0f64;
+    for k in 0..kept {
+        for a in 0..3 {
+            let d = (got_xr[k][a] as f64 - want_xr[k][a] as f64).abs();
+            worst = worst.max(d);
+            assert!(
+                d <= tol[a],
+                "{name}: slot {k} coordinate {a}: {} vs {}",
+                got_xr[k][a],
+                want_xr[k][a]
+            );
+        }
+        assert_eq!(
+            got_xr[k][3].to_bits(),
+            want_xr[k][3].to_bits(),
+            "{name}: slot {k} density"
+        );
+        let same = (0..4).all(|a| got_vk[k][a].to_bits() == want_vk[k][a].to_bits());
+        assert!(same, "{name}: slot {k} velocity or kind");
+    }
+    assert_eq!(
+        fluid_before, grid.fluid_before,
+        "{name}: fluid before each index"
+    );
     println!(
-        "{name}: {n} particles, {} cells, {dropped} dropped, {wrapped} wrapped, {nudged} coordinates moved off a face",
+        "{name}: {n} particles, {} cells, {dropped} dropped, {wrapped} wrapped, {nudged} coordinates moved off a face, reordered positions within {worst:.1e} m",
         grid.n_cells()
     );
 }
