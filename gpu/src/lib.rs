@@ -15,6 +15,7 @@
 
 pub mod buffer;
 mod device;
+pub mod interact;
 mod kernel;
 pub mod pack;
 pub mod scan;

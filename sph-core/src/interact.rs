@@ -28,33 +28,34 @@ pub struct Deriv {
 /// Candidates filtered per pass of the pair loop.
 const HITS: usize = 64;
 
-/// Constants of the pair loop in the precision it runs in.
+/// Constants of the pair loop in the precision it runs in (the device backend's kernels take
+/// the same values).
 #[derive(Clone, Copy)]
-struct PairConsts {
-    h: f32,
-    grad: f32,
-    inv_h: f32,
-    support2: f32,
-    eta2: f32,
-    mass: f32,
-    visc_alpha_c: f32,
-    four_nu: f32,
+pub struct PairConsts {
+    pub h: f32,
+    pub grad: f32,
+    pub inv_h: f32,
+    pub support2: f32,
+    pub eta2: f32,
+    pub mass: f32,
+    pub visc_alpha_c: f32,
+    pub four_nu: f32,
     /// −2 δ h c0, or 0 when diffusion is off.
-    diff: f32,
-    fourtakas: bool,
+    pub diff: f32,
+    pub fourtakas: bool,
     /// Hydrostatic correction: linear coefficient ρ0 g / c0² (linear EOS) or the series terms
     /// of ρ0[(1 + x)^(1/γ) − 1] with x = ρ0 g Δz / B (Tait).
-    hyd_lin: f32,
-    hyd_x: f32,
-    hyd_inv_gamma: f32,
-    hyd_c2: f32,
-    hyd_c3: f32,
-    gravity: [f32; 3],
-    dbc: bool,
+    pub hyd_lin: f32,
+    pub hyd_x: f32,
+    pub hyd_inv_gamma: f32,
+    pub hyd_c2: f32,
+    pub hyd_c3: f32,
+    pub gravity: [f32; 3],
+    pub dbc: bool,
 }
 
 impl PairConsts {
-    fn new(m: &Model) -> Self {
+    pub fn new(m: &Model) -> Self {
         let (delta, fourtakas) = match m.diffusion {
             Diffusion::None => (0.0, false),
             Diffusion::MolteniColagrossi { delta } => (delta, false),

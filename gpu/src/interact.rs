@@ -1,0 +1,72 @@
+//! The fluid particles' pair sums on the device (sph-core's `interact`, fluid path).
+
+use crate::device::Device;
+use crate::kernel::{encoder, submit, Kernel};
+use sph_core::interact::PairConsts;
+use sph_core::{Grid, Model};
+
+/// Words per particle of the derivatives: ace x, y, z, dρ/dt, the viscous dt term, the pair
+/// count (u32 bits), the interface power (bodies), and one spare.
+pub const DERIV_WORDS: usize = 8;
+
+pub struct Interact {
+    kernel: Kernel,
+}
+
+impl Interact {
+    pub fn new(dev: &Device) -> Self {
+        Interact {
+            kernel: Kernel::new(dev, "interact", include_str!("interact.wgsl"), "main", 64),
+        }
+    }
+
+    /// The derivatives of the `n` sorted particles of `packed` (11 words each) into `deriv`
+    /// ([`DERIV_WORDS`] each), from the cell ranges `start` and each particle's `cell_of`.
+    #[allow(clippy::too_many_arguments)]
+    pub fn run(
+        &self,
+        dev: &Device,
+        model: &Model,
+        grid: &Grid,
+        n: u32,
+        packed: &wgpu::Buffer,
+        start: &wgpu::Buffer,
+        cell_of: &wgpu::Buffer,
+        deriv: &wgpu::Buffer,
+    ) {
+        let c = PairConsts::new(model);
+        let f = |v: f32| v.to_bits();
+        let words = [
+            grid.n[0] as u32,
+            grid.n[1] as u32,
+            grid.n[2] as u32,
+            grid.periodic[0] as u32,
+            grid.periodic[1] as u32,
+            c.fourtakas as u32,
+            f(grid.extent[0] as f32),
+            f(grid.extent[1] as f32),
+            f(c.h),
+            f(c.grad),
+            f(c.inv_h),
+            f(c.support2),
+            f(c.eta2),
+            f(c.mass),
+            f(c.visc_alpha_c),
+            f(c.four_nu),
+            f(c.diff),
+            f(c.hyd_lin),
+            f(c.hyd_x),
+            f(c.hyd_inv_gamma),
+            f(c.hyd_c2),
+            f(c.hyd_c3),
+            f(c.gravity[0]),
+            f(c.gravity[1]),
+            f(c.gravity[2]),
+            f(model.rho0() as f32),
+        ];
+        let mut enc = encoder(dev, "interact");
+        self.kernel
+            .record(dev, &mut enc, n, &words, &[packed, start, cell_of, deriv]);
+        submit(dev, enc);
+    }
+}

@@ -1,0 +1,207 @@
+// The pair sums of each fluid particle (sph-core's interact, the fluid path): continuity with
+// density diffusion, pressure and artificial viscosity, the laminar term and gravity, gathered
+// over the neighbour cells' index ranges in the CPU backend's order. Walls and bodies are left
+// at zero here (their own stages follow).
+
+struct Params {
+    n: u32,
+    row: u32,
+    nx: u32,
+    ny: u32,
+    nz: u32,
+    periodic_x: u32,
+    periodic_y: u32,
+    fourtakas: u32,
+    extent_x: f32,
+    extent_y: f32,
+    h: f32,
+    grad: f32,
+    inv_h: f32,
+    support2: f32,
+    eta2: f32,
+    mass: f32,
+    visc_alpha_c: f32,
+    four_nu: f32,
+    diff: f32,
+    hyd_lin: f32,
+    hyd_x: f32,
+    hyd_inv_gamma: f32,
+    hyd_c2: f32,
+    hyd_c3: f32,
+    gx: f32,
+    gy: f32,
+    gz: f32,
+    rho0: f32,
+}
+
+@group(0) @binding(0) var<uniform> prm: Params;
+// 11 words per particle: x, y, z, rho, vx, vy, vz, p/rho, 1/rho, vol, kind.
+@group(0) @binding(1) var<storage, read> pk: array<f32>;
+@group(0) @binding(2) var<storage, read> start: array<u32>;
+@group(0) @binding(3) var<storage, read> cell_of: array<u32>;
+// 8 words per particle: ace x, y, z, drho, visc, pairs (bits), exchange, 0.
+@group(0) @binding(4) var<storage, read_write> deriv: array<f32>;
+
+const REACH: i32 = 2;
+
+struct Acc {
+    ace: vec3<f32>,
+    drho_v: f32,
+    drho_d: f32,
+    visc: f32,
+    pairs: u32,
+}
+
+fn pos(b: u32) -> vec3<f32> {
+    return vec3<f32>(pk[11u * b], pk[11u * b + 1u], pk[11u * b + 2u]);
+}
+
+fn vel(b: u32) -> vec3<f32> {
+    return vec3<f32>(pk[11u * b + 4u], pk[11u * b + 5u], pk[11u * b + 6u]);
+}
+
+fn hydrostatic(dz: f32) -> f32 {
+    if prm.hyd_x == 0.0 {
+        return prm.hyd_lin * dz;
+    }
+    let x = prm.hyd_x * dz;
+    return prm.rho0 * x * (prm.hyd_inv_gamma + x * (prm.hyd_c2 + x * prm.hyd_c3));
+}
+
+// The pairs of particle a with the candidates [lo, hi), seen shifted by `s`.
+fn range_sum(a: u32, lo: u32, hi: u32, s: vec3<f32>, acc_in: Acc) -> Acc {
+    var acc = acc_in;
+    let xa = pos(a);
+    let va = vel(a);
+    let rhoa = pk[11u * a + 3u];
+    let pra = pk[11u * a + 7u];
+    let inva = pk[11u * a + 8u];
+    let o = xa - s;
+    for (var b = lo; b < hi; b++) {
+        let xb = pos(b);
+        let r = o - xb;
+        let r2 = r.x * r.x + r.y * r.y + r.z * r.z;
+        if !(r2 < prm.support2) {
+            continue;
+        }
+        let fluid_b = bitcast<u32>(pk[11u * b + 10u]) == 0u;
+        if r2 > 0.0 {
+            acc.pairs += 1u;
+        }
+        let q = sqrt(r2) * prm.inv_h;
+        let t = 1.0 - 0.5 * q;
+        let f = prm.grad * t * t * t;
+        let vb = vel(b);
+        let rhob = pk[11u * b + 3u];
+        let v = va - vb;
+        let vr = v.x * r.x + v.y * r.y + v.z * r.z;
+        let volb = pk[11u * b + 9u];
+        acc.drho_v += volb * vr * f;
+        let inv_r2e = 1.0 / (r2 + prm.eta2);
+        if prm.diff != 0.0 && fluid_b {
+            var drho = rhob - rhoa;
+            if prm.fourtakas == 1u {
+                drho -= hydrostatic(r.z);
+            }
+            acc.drho_d += volb * drho * f * r2 * inv_r2e;
+        }
+        let mu = prm.h * vr * inv_r2e;
+        var pi = 0.0;
+        if vr < 0.0 {
+            pi = -prm.visc_alpha_c * mu * 2.0 / (rhoa + rhob);
+        }
+        acc.visc = max(acc.visc, abs(mu));
+        let prs = pra * pk[11u * b + 8u] + pk[11u * b + 7u] * inva;
+        let scal = -prm.mass * (prs + pi) * f;
+        acc.ace += scal * r;
+        if prm.four_nu != 0.0 {
+            let lam = prm.mass * prm.four_nu * f * r2 * inv_r2e / (rhoa + rhob);
+            acc.ace += lam * v;
+        }
+    }
+    return acc;
+}
+
+fn index(x: i32, y: i32, z: i32) -> u32 {
+    return u32(x + i32(prm.nx) * (y + i32(prm.ny) * z));
+}
+
+fn row_sum(a: u32, x0: i32, x1: i32, y: i32, z: i32, s: vec3<f32>, acc: Acc) -> Acc {
+    let lo = start[index(x0, y, z)];
+    let hi = start[index(x1, y, z) + 1u];
+    if hi > lo {
+        return range_sum(a, lo, hi, s, acc);
+    }
+    return acc;
+}
+
+@compute @workgroup_size(64)
+fn main(@builtin(global_invocation_id) gid: vec3<u32>) {
+    let a = gid.x + gid.y * prm.row;
+    if a >= prm.n {
+        return;
+    }
+    let o = 8u * a;
+    for (var k = 0u; k < 8u; k++) {
+        deriv[o + k] = 0.0;
+    }
+    if bitcast<u32>(pk[11u * a + 10u]) != 0u {
+        return;
+    }
+    let nx = i32(prm.nx);
+    let ny = i32(prm.ny);
+    let nz = i32(prm.nz);
+    let c = cell_of[a];
+    let cx = i32(c % prm.nx);
+    let cy = i32((c / prm.nx) % prm.ny);
+    let cz = i32(c / (prm.nx * prm.ny));
+    var acc = Acc(vec3<f32>(0.0), 0.0, 0.0, 0.0, 0u);
+    let z0 = max(cz - REACH, 0);
+    let z1 = min(cz + REACH, nz - 1);
+    var dy0 = -REACH;
+    var dy1 = REACH;
+    if ny == 1 {
+        dy0 = 0;
+        dy1 = 0;
+    }
+    for (var z = z0; z <= z1; z++) {
+        for (var dy = dy0; dy <= dy1; dy++) {
+            var y = cy + dy;
+            var shift = vec3<f32>(0.0);
+            if y < 0 || y >= ny {
+                if prm.periodic_y == 0u {
+                    continue;
+                }
+                if y < 0 {
+                    y += ny;
+                    shift.y = -prm.extent_y;
+                } else {
+                    y -= ny;
+                    shift.y = prm.extent_y;
+                }
+            }
+            let x0 = cx - REACH;
+            let x1 = cx + REACH;
+            if prm.periodic_x == 1u {
+                var left = shift;
+                left.x = -prm.extent_x;
+                var right = shift;
+                right.x = prm.extent_x;
+                if x0 < 0 {
+                    acc = row_sum(a, x0 + nx, nx - 1, y, z, left, acc);
+                }
+                if x1 >= nx {
+                    acc = row_sum(a, 0, x1 - nx, y, z, right, acc);
+                }
+            }
+            acc = row_sum(a, max(x0, 0), min(x1, nx - 1), y, z, shift, acc);
+        }
+    }
+    let rhoa = pk[11u * a + 3u];
+    deriv[o] = acc.ace.x + prm.gx;
+    deriv[o + 1u] = acc.ace.y + prm.gy;
+    deriv[o + 2u] = acc.ace.z + prm.gz;
+    deriv[o + 3u] = rhoa * acc.drho_v + prm.diff * acc.drho_d;
+    deriv[o + 4u] = acc.visc;
+    deriv[o + 5u] = bitcast<f32>(acc.pairs);
+}

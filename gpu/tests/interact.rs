@@ -1,0 +1,123 @@
+//! The device's pair sums against the CPU backend's (sph_core::interact) on the DBC bench
+//! scenes, 2-D and 3-D, with the particles stirred (random velocities and densities) so that
+//! every term works: pressure, artificial viscosity, diffusion with the hydrostatic
+//! correction, gravity.
+//!
+//! Reference: the CPU pair loop, given the same sorted particles, cell ranges and packed
+//! records. The device sums the same pairs in the same order, but its square root and division
+//! may differ from the CPU's in the last bits (Vulkan allows 2.5 ulp for a division) and its
+//! compiler may fuse multiply–adds, so each particle's result is bounded against the size of
+//! its terms: the pair count must be equal, the acceleration within 1e-5 of Σ|terms| ≈
+//! |ace − g| + |g|, dρ/dt within 1e-5 of its own size plus ρ0 · 1e-3 s⁻¹.
+
+mod common;
+
+use common::{device, scene};
+use gpu::interact::{Interact, DERIV_WORDS};
+use gpu::{buffer, Device};
+use sph_core::{Grid, Kind};
+
+fn compare(dev: &Device, name: &str, dp: f64) {
+    let built = scene(name, dp, |_| {});
+    let model = &built.model;
+    let mut p = built.state.particles.clone();
+    let mut s = 0x2545_f491_u64;
+    let mut rnd = || {
+        s ^= s << 13;
+        s ^= s >> 7;
+        s ^= s << 17;
+        (s >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+    };
+    for i in 0..p.len() {
+        if p.kind[i] == Kind::Fluid {
+            p.vel[i] = [rnd() as f32, rnd() as f32 * 0.5, rnd() as f32];
+            p.rho[i] *= 1.0 + 0.01 * rnd() as f32;
+        }
+    }
+    let mut grid = Grid::new(model);
+    grid.sort(&mut p);
+    let press: Vec<f32> = p.rho.iter().map(|&r| model.eos.pressure_f32(r)).collect();
+    let mut packed = vec![];
+    sph_core::interact::pack(model, &p, &press, &mut packed);
+    let mut cpu = vec![];
+    sph_core::interact::interact(model, &grid, &packed, &[], &mut cpu);
+
+    let words: Vec<f32> = packed
+        .iter()
+        .flat_map(|k| {
+            [
+                k.x[0],
+                k.x[1],
+                k.x[2],
+                k.rho,
+                k.v[0],
+                k.v[1],
+                k.v[2],
+                k.p_r,
+                k.inv_rho,
+                k.vol,
+                f32::from_bits(k.kind),
+            ]
+        })
+        .collect();
+    let n = p.len();
+    let pk = buffer::upload(dev, "packed", &words);
+    let start = buffer::upload(dev, "start", &grid.start);
+    let cell_of = buffer::upload(dev, "cell of", &grid.cell_of);
+    let out = buffer::storage::<f32>(dev, "deriv", n * DERIV_WORDS);
+    Interact::new(dev).run(dev, model, &grid, n as u32, &pk, &start, &cell_of, &out);
+    let got: Vec<f32> = buffer::read_back(dev, &out, n * DERIV_WORDS).unwrap();
+
+    let g = model.g_abs();
+    let rho0 = model.rho0();
+    let (mut worst_a, mut worst_d, mut fluid) = (0.0f64, 0.0f64, 0);
+    for (i, c) in cpu.iter().enumerate() {
+        if p.kind[i] != Kind::Fluid {
+            continue;
+        }
+        fluid += 1;
+        let d = &got[DERIV_WORDS * i..DERIV_WORDS * (i + 1)];
+        assert_eq!(d[5].to_bits(), c.pairs, "{name}: particle {i} pairs");
+        let da = (0..3)
+            .map(|k| (d[k] as f64 - c.ace[k] as f64).powi(2))
+            .sum::<f64>()
+            .sqrt();
+        let size = (0..3)
+            .map(|k| (c.ace[k] as f64 - model.gravity[k]).powi(2))
+            .sum::<f64>()
+            .sqrt()
+            + g;
+        worst_a = worst_a.max(da / size);
+        assert!(
+            da <= 1e-5 * size,
+            "{name}: particle {i} ace {:?} vs {:?}",
+            &d[..3],
+            c.ace
+        );
+        let dd = (d[3] as f64 - c.drho as f64).abs();
+        let scale = (c.drho as f64).abs() + rho0 * 1e-3;
+        worst_d = worst_d.max(dd / scale);
+        assert!(
+            dd <= 1e-5 * scale,
+            "{name}: particle {i} drho {} vs {}",
+            d[3],
+            c.drho
+        );
+        assert!(
+            (d[4] as f64 - c.visc as f64).abs() <= 1e-5 * (c.visc as f64).abs() + 1e-12,
+            "{name}: particle {i} visc {} vs {}",
+            d[4],
+            c.visc
+        );
+    }
+    println!(
+        "{name}: {fluid} fluid particles, acceleration within {worst_a:.1e}, dρ/dt within {worst_d:.1e} of their scales"
+    );
+}
+
+#[test]
+fn the_device_pair_sums_match_the_cpu_backend() {
+    let Some(dev) = device() else { return };
+    compare(&dev, "bench-2d", 0.02);
+    compare(&dev, "bench-3d", 0.03);
+}
