@@ -33,8 +33,6 @@ pub struct EnergyWatch {
     /// made after is judged from there.
     #[serde(default)]
     pub lowest: Vec<f64>,
-    /// The largest gain seen so far, over every body (J).
-    pub max_gain: f64,
     /// The largest gain seen so far of each body (J), for the summary.
     #[serde(default)]
     pub peaks: Vec<f64>,
@@ -61,7 +59,6 @@ impl EnergyWatch {
             watched,
             made: vec![0.0; n],
             lowest: vec![0.0; n],
-            max_gain: 0.0,
             peaks: vec![0.0; n],
             steps: 0,
         }
@@ -78,7 +75,6 @@ impl EnergyWatch {
             self.made.clone_from(&saved.made);
             self.lowest.clone_from(&saved.lowest);
             self.peaks.clone_from(&saved.peaks);
-            self.max_gain = saved.max_gain;
             self.steps = saved.steps;
         }
     }
@@ -100,7 +96,6 @@ impl EnergyWatch {
                 continue;
             }
             let gain = self.made[k] - self.lowest[k];
-            self.max_gain = self.max_gain.max(gain);
             self.peaks[k] = self.peaks[k].max(gain);
             if excess.is_none() && gain > self.tolerances[k] {
                 excess = Some(Excess {

@@ -172,15 +172,20 @@ mod tests {
         }
     }
 
-    /// A 0.2 m cube of `m` kg with its centre at `at`, free, touching with `material`.
+    /// A 0.2 m cube of `m` kg with its centre at `at`, free, touching with `material`, under
+    /// `gravity`.
     fn graph_with_cube(
         at: DVec3,
         velocity: DVec3,
         m: f64,
         material: ContactMaterial,
         obstacles: &[ContactSpec],
+        gravity: DVec3,
     ) -> BodyGraph {
-        let mut b = BodyGraph::builder(GraphConfig::default());
+        let mut b = BodyGraph::builder(GraphConfig {
+            gravity,
+            ..GraphConfig::default()
+        });
         let id = b
             .add_body(crate::BodySpec::new("cube", cube(m, 0.1, at)))
             .unwrap();
@@ -203,13 +208,15 @@ mod tests {
         b.build()
     }
 
+    const G: DVec3 = DVec3::new(0.0, 0.0, -9.81);
+
     fn id(g: &BodyGraph) -> BodyId {
         g.body_id("cube").unwrap()
     }
 
     #[test]
     fn colliders_add_no_mass() {
-        let g = graph_with_cube(DVec3::new(0.0, 0.0, 1.0), DVec3::ZERO, 3.0, STEEL, &[]);
+        let g = graph_with_cube(DVec3::new(0.0, 0.0, 1.0), DVec3::ZERO, 3.0, STEEL, &[], G);
         assert_eq!(g.mass(id(&g)).mass, 3.0);
         let mut g = g;
         g.step(1e-3).unwrap();
@@ -218,8 +225,7 @@ mod tests {
         assert!((v + 9.81e-3).abs() < 1e-9, "v = {v}");
     }
 
-    /// Dropped from 5 cm, a cube comes to rest on the floor: its centre at its half height, the
-    /// floor's reaction its weight.
+    /// Dropped from 5 cm, a cube comes to rest on the floor: its centre at its half height.
     #[test]
     fn a_cube_rests_on_the_floor() {
         let mut g = graph_with_cube(
@@ -228,6 +234,7 @@ mod tests {
             10.0,
             STEEL,
             &[floor()],
+            G,
         );
         for _ in 0..2000 {
             g.step(1e-3).unwrap();
@@ -251,25 +258,8 @@ mod tests {
             pose: Pose::from_translation(DVec3::new(1.1, 0.0, 0.0)),
             material: ContactMaterial::YIELDING,
         };
-        let mut g = BodyGraph::builder(GraphConfig {
-            gravity: DVec3::ZERO,
-            ..GraphConfig::default()
-        });
-        let at = DVec3::ZERO;
-        let c = g
-            .add_body(crate::BodySpec::new("cube", cube(2.0, 0.1, at)))
-            .unwrap();
-        g.add(Free::new("cube.free", c)).unwrap();
-        let box_spec = ContactSpec {
-            shape: ContactShape::Cuboid {
-                half: DVec3::splat(0.1),
-            },
-            pose: Pose::from_translation(at),
-            material: STEEL,
-        };
-        g.add_collider(c, box_spec).unwrap();
-        g.add_obstacle(wall).unwrap();
-        let mut g = g.build();
+        let mut g = graph_with_cube(DVec3::ZERO, DVec3::ZERO, 2.0, STEEL, &[wall], DVec3::ZERO);
+        let c = id(&g);
         for _ in 0..3000 {
             g.set_wrench(c, Wrench::new(DVec3::new(2.0, 0.0, 0.0), DVec3::ZERO));
             g.step(1e-3).unwrap();
@@ -294,7 +284,7 @@ mod tests {
             restitution: 0.0,
         };
         let v0 = DVec3::new(1.0, 0.0, 0.0);
-        let mut g = graph_with_cube(DVec3::new(0.0, 0.0, 0.1), v0, 5.0, mat, &[floor()]);
+        let mut g = graph_with_cube(DVec3::new(0.0, 0.0, 0.1), v0, 5.0, mat, &[floor()], G);
         let c = id(&g);
         let x0 = g.body_state(c).com.x;
         for _ in 0..1000 {

@@ -125,10 +125,7 @@ fn model(scene: &Scene, g: &Generated) -> Model {
         },
         None => crate::inflow::grow_domain(scene, default_domain(g, h, dim), dp, h),
     };
-    let periodic = scene
-        .domain
-        .as_ref()
-        .map_or([false, false], |d| [d.periodic_x, d.periodic_y]);
+    let periodic = scene.periodic();
     let mut model = Model {
         dim,
         dp,

@@ -27,7 +27,7 @@ pub(crate) fn add(scene: &Scene, g: &mut GraphBuilder, ids: &[BodyId]) -> Result
             friction: c.friction,
             restitution: c.restitution,
         };
-        for (shape, pose) in solid(&b.shape, scene.dim) {
+        for (shape, pose) in pieces(&b.shape, scene) {
             g.add_collider(
                 id,
                 ContactSpec {
@@ -39,11 +39,7 @@ pub(crate) fn add(scene: &Scene, g: &mut GraphBuilder, ids: &[BodyId]) -> Result
         }
     }
     for w in &scene.walls {
-        let pieces = match w {
-            Wall::Tank { .. } => tank(w, scene),
-            _ => solid(w, scene.dim),
-        };
-        for (shape, pose) in pieces {
+        for (shape, pose) in pieces(w, scene) {
             g.add_obstacle(ContactSpec {
                 shape,
                 pose,
@@ -68,8 +64,10 @@ fn cuboid(lo: [f64; 3], hi: [f64; 3], dim: u32) -> (ContactShape, Pose) {
     )
 }
 
-/// A box or cylinder shape as one solid (its surface where the fluid meets it).
-fn solid(w: &Wall, dim: u32) -> Vec<(ContactShape, Pose)> {
+/// The contact shapes of a wall or body shape: a box or cylinder as one solid (its surface
+/// where the fluid meets it), a tank as the slabs outside its inner faces.
+fn pieces(w: &Wall, scene: &Scene) -> Vec<(ContactShape, Pose)> {
+    let dim = scene.dim;
     match *w {
         Wall::Box { min, max, .. } => vec![cuboid(min, max, dim)],
         Wall::Cylinder {
@@ -88,36 +86,27 @@ fn solid(w: &Wall, dim: u32) -> Vec<(ContactShape, Pose)> {
                 let c = DVec3::new(center[0], center[1], 0.5 * (z_min + z_max));
                 (0.5 * (z_max - z_min), Pose::from_translation(c))
             };
-            vec![(
-                ContactShape::Cylinder {
-                    radius,
-                    half_height,
-                },
-                pose,
-            )]
+            let shape = ContactShape::Cylinder {
+                radius,
+                half_height,
+            };
+            vec![(shape, pose)]
         }
-        Wall::Tank { .. } => vec![],
+        Wall::Tank {
+            min, max, open_top, ..
+        } => tank(min, max, open_top, scene),
     }
 }
 
 /// A tank's bed, sides (none across a periodic axis) and lid (unless open) as slabs outside
-/// its inner box, each as thick as the tank is large so nothing tunnels through.
-fn tank(w: &Wall, scene: &Scene) -> Vec<(ContactShape, Pose)> {
-    let Wall::Tank {
-        min, max, open_top, ..
-    } = *w
-    else {
-        return vec![];
-    };
+/// its inner box [min, max], each as thick as the tank is large so nothing tunnels through.
+fn tank(min: [f64; 3], max: [f64; 3], open_top: bool, scene: &Scene) -> Vec<(ContactShape, Pose)> {
     let dim = scene.dim;
     let t = (0..3)
         .map(|k| max[k] - min[k])
         .fold(0.0, f64::max)
         .max(1e-3);
-    let periodic = scene
-        .domain
-        .as_ref()
-        .map_or([false; 2], |d| [d.periodic_x, d.periodic_y]);
+    let periodic = scene.periodic();
     let (lo, hi) = (
         [min[0] - t, min[1] - t, min[2] - t],
         [max[0] + t, max[1] + t, max[2] + t],

@@ -151,10 +151,7 @@ fn shape(scene: &Scene, w: &Wall) -> u128 {
             layers,
             open_top,
         } => {
-            let per = scene
-                .domain
-                .as_ref()
-                .map_or([false; 2], |d| [d.periodic_x, d.periodic_y]);
+            let per = scene.periodic();
             tank(scene.dim, dp, *min, *max, *layers as u128, *open_top, per)
         }
         Wall::Box {
@@ -280,8 +277,6 @@ fn cylinder(
         .saturating_add((levels - caps).saturating_mul(shell))
 }
 
-/// Cells of the neighbour grid (cell width 2h/REACH) over the scene's domain, or over the
-/// bounding box of its shapes grown as the build grows it.
 /// The most particles an open boundary's buffer holds: `layers` on every row of its lattice,
 /// from the bed to `z_max` and across its lateral range (the domain's when not given).
 fn buffer(scene: &Scene, layers: u32, bed: f64, z_max: f64, y: Option<[f64; 2]>) -> u128 {
@@ -289,11 +284,7 @@ fn buffer(scene: &Scene, layers: u32, bed: f64, z_max: f64, y: Option<[f64; 2]>)
     let rows_z = count(bed, z_max, dp);
     let rows_y = if scene.dim == 3 {
         let [lo, hi] = y.unwrap_or_else(|| {
-            let h = scene.physics.smoothing_length(scene.dim, dp);
-            let (min, max) = match &scene.domain {
-                Some(d) => (d.min, d.max),
-                None => bounds(scene, 2.0 * h),
-            };
+            let (min, max) = domain(scene);
             [min[1], max[1]]
         });
         count(lo, hi, dp).max(1)
@@ -303,15 +294,20 @@ fn buffer(scene: &Scene, layers: u32, bed: f64, z_max: f64, y: Option<[f64; 2]>)
     product(&[rows_z, rows_y, layers as u128])
 }
 
-fn grid_cells(scene: &Scene) -> f64 {
-    let dp = scene.dp;
-    let ph = &scene.physics;
-    let dim = scene.dim as usize;
-    let h = ph.smoothing_length(scene.dim, dp);
-    let (min, max) = match &scene.domain {
+/// The scene's domain, or the bounding box of its shapes grown by 2h as the build grows it.
+fn domain(scene: &Scene) -> ([f64; 3], [f64; 3]) {
+    let h = scene.physics.smoothing_length(scene.dim, scene.dp);
+    match &scene.domain {
         Some(d) => (d.min, d.max),
         None => bounds(scene, 2.0 * h),
-    };
+    }
+}
+
+/// Cells of the neighbour grid (cell width 2h/REACH) over the scene's domain.
+fn grid_cells(scene: &Scene) -> f64 {
+    let dim = scene.dim as usize;
+    let h = scene.physics.smoothing_length(scene.dim, scene.dp);
+    let (min, max) = domain(scene);
     let cell = 2.0 * h / sph_core::grid::REACH as f64;
     (0..3)
         .filter(|&k| !(dim == 2 && k == 1))

@@ -117,10 +117,7 @@ fn shape(g: &mut Generated, scene: &Scene, dp: f64, w: &Wall) {
             open_top,
         } => {
             // No walls across a periodic axis: the fluid wraps there instead.
-            let per = scene
-                .domain
-                .as_ref()
-                .map_or([false; 2], |d| [d.periodic_x, d.periodic_y]);
+            let per = scene.periodic();
             tank(g, scene.dim, dp, *min, *max, *layers as i64, *open_top, per)
         }
         Wall::Box {

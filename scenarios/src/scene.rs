@@ -42,6 +42,15 @@ pub struct Scene {
     pub output: Output,
 }
 
+impl Scene {
+    /// Which of x and y wrap around (no walls and no domain edge across them).
+    pub fn periodic(&self) -> [bool; 2] {
+        self.domain
+            .as_ref()
+            .map_or([false; 2], |d| [d.periodic_x, d.periodic_y])
+    }
+}
+
 /// Particles leaving the domain are removed and counted. Default: the particles' bounding box
 /// grown by 2h, and upward by its own height (room for splashes).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -415,7 +424,8 @@ pub struct Coupling {
     /// Steps between energy checks.
     pub energy_every: u64,
     /// The energy made at one body's interface that stops the run (J; J/m in 2-D); default: the
-    /// bodies' initial kinetic and spring energy plus that body's m|g|dp.
+    /// bodies' initial kinetic and spring energy plus that body's m|g|dp and ½ρ0|g|A dp² (A its
+    /// plan area).
     pub energy_tolerance: Option<f64>,
 }
 

@@ -294,6 +294,9 @@ fn pair_sum<const BODY: bool>(
                 let (vx, vy, vz) = (va[0] - vb[0], va[1] - vb[1], va[2] - vb[2]);
                 let slip = [vx, vy, vz];
                 let vr = vx * rx + vy * ry + vz * rz;
+                // v_ab·r with the body's own velocity, before the viscous term swaps in the
+                // velocity it sees.
+                let slip_r = vr;
                 // Continuity: ρ_a Σ V_b v_ab·∇W, with ∇W = F r.
                 drho_v += pb.vol * vr * f;
                 let inv_r2e = 1.0 / (r2 + c.eta2);
@@ -334,9 +337,8 @@ fn pair_sum<const BODY: bool>(
                     acc[2] += lam * vz;
                 }
                 if BODY {
-                    let along = rx * slip[0] + ry * slip[1] + rz * slip[2];
                     let across = vx * slip[0] + vy * slip[1] + vz * slip[2];
-                    exchange += scal * along + lam * across;
+                    exchange += scal * slip_r + lam * across;
                 }
             }
         }
