@@ -249,6 +249,15 @@ fn cylinder(
     closed_bottom: bool,
 ) -> u128 {
     let rings = |n: Option<u32>| -> u128 {
+        // Rings k = 0, 1, … while R − (k + ½) dp ≥ dp/4.
+        let all = (radius / dp - 0.75).floor() + 1.0;
+        let k_end = n.map_or(all, |l| all.min(l as f64)).max(0.0);
+        if k_end > 1e6 {
+            // Too many rings to count one by one (a radius far beyond the domain): the
+            // arithmetic series Σ 2π(R/dp − k − ½), within half a particle per ring.
+            let sum = 2.0 * std::f64::consts::PI * k_end * (radius / dp - 0.5 * k_end);
+            return sum as u128;
+        }
         let mut total = 0u128;
         let mut k = 0u64;
         loop {
@@ -458,6 +467,19 @@ mod tests {
             .to_string();
         assert!(t0.elapsed().as_secs_f64() < 1.0, "{:?}", t0.elapsed());
         assert!(err.contains("`fluid[0]` = 1.000e15 particles"), "{err}");
+    }
+
+    /// A closed cylinder far larger than any domain (radius 1e300 m, a mistyped number) is
+    /// counted at once from the rings' series instead of ring by ring, and refused.
+    #[test]
+    fn a_cylinder_of_radius_1e300_is_counted_at_once() {
+        let t0 = std::time::Instant::now();
+        let n = cylinder(3, 0.025, 1e300, (0.2, 1.5), Some(3), true);
+        assert_eq!(n, u128::MAX);
+        let series = cylinder(2, 0.025, 1e9, (0.0, 0.0), None, false) as f64;
+        let area = std::f64::consts::PI * (1e9f64 / 0.025).powi(2);
+        assert!((series / area - 1.0).abs() < 1e-6, "{series} vs {area}");
+        assert!(t0.elapsed().as_secs_f64() < 0.1, "{:?}", t0.elapsed());
     }
 
     /// The estimate's memory is the build's: the particles times the bytes each holds, and the

@@ -3,7 +3,9 @@
 //! removed or an unknown key added), is parsed, validated and built under a memory limit.
 //! Whatever the input: no panic, an answer within a second, and every refusal names the field
 //! it is about. Cases: `PROPTEST_CASES` (default 400 here; docs/reliability.md records the
-//! counts of longer runs).
+//! counts of longer runs). The seed is fixed so the fast tier runs the same cases every time
+//! (`PROPTEST_RNG_SEED` picks another); each case runs on its own thread under a watchdog, so
+//! a slow input fails with its text instead of holding the run.
 
 use proptest::prelude::*;
 use scenarios::validate::SceneError;
@@ -127,10 +129,35 @@ fn names_a_field(e: &SceneError, root_is_object: bool) -> bool {
     }
 }
 
+/// Seconds a scene may take to be parsed, validated and (if small) built.
+const LIMIT_S: u64 = 5;
+
+type Answer = std::thread::Result<Result<(), SceneError>>;
+
+/// Parses, validates and builds (under 64 MiB) on a thread of its own; `None` when no answer
+/// came in time (the thread is left behind: the test fails anyway).
+fn answer_within(text: String, limit_s: u64) -> Option<Answer> {
+    let (tx, rx) = std::sync::mpsc::channel();
+    std::thread::spawn(move || {
+        let answer = std::panic::catch_unwind(|| {
+            scenarios::validate::parse(&text)
+                .and_then(|s| scenarios::build::build_within(&s, None, Some(64.0 * 1048576.0)))
+                .map(|_| ())
+        });
+        let _ = tx.send(answer);
+    });
+    rx.recv_timeout(std::time::Duration::from_secs(limit_s))
+        .ok()
+}
+
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(
-        std::env::var("PROPTEST_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(400)
-    ))]
+    #![proptest_config(ProptestConfig {
+        cases: std::env::var("PROPTEST_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(400),
+        rng_seed: proptest::test_runner::RngSeed::Fixed(
+            std::env::var("PROPTEST_RNG_SEED").ok().and_then(|v| v.parse().ok()).unwrap_or(20261222)
+        ),
+        ..ProptestConfig::default()
+    })]
 
     #[test]
     fn any_mutated_scene_is_answered_without_panic_and_refusals_name_a_field(
@@ -144,18 +171,12 @@ proptest! {
         }
         let root_is_object = v.is_object();
         let text = serde_json::to_string(&v).unwrap();
-        let t0 = std::time::Instant::now();
-        let answer = std::panic::catch_unwind(|| {
-            // 64 MiB: a scene that parses and validates is built only if it is small.
-            scenarios::validate::parse(&text)
-                .and_then(|s| scenarios::build::build_within(&s, None, Some(64.0 * 1048576.0)))
-                .map(|_| ())
-        });
-        let took = t0.elapsed().as_secs_f64();
+        let answer = answer_within(text.clone(), LIMIT_S);
+        prop_assert!(answer.is_some(), "{name}: no answer within {LIMIT_S} s for {text}");
+        let answer = answer.unwrap();
         prop_assert!(answer.is_ok(), "{name}: panicked on {text}");
         if let Err(e) = answer.unwrap() {
             prop_assert!(names_a_field(&e, root_is_object), "{name}: {e}");
         }
-        prop_assert!(took < 5.0, "{name}: {took} s for {text}");
     }
 }
