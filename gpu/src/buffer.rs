@@ -42,10 +42,21 @@ pub fn read_back<T: bytemuck::Pod>(
     buf: &wgpu::Buffer,
     n: usize,
 ) -> Result<Vec<T>, GpuError> {
+    read_range(dev, buf, 0, n)
+}
+
+/// Elements `first..first + n` of `buf` (`first` times the element size a multiple of 4).
+pub fn read_range<T: bytemuck::Pod>(
+    dev: &Device,
+    buf: &wgpu::Buffer,
+    first: usize,
+    n: usize,
+) -> Result<Vec<T>, GpuError> {
     let size = (n * std::mem::size_of::<T>()) as u64;
     if size == 0 {
         return Ok(vec![]);
     }
+    let offset = (first * std::mem::size_of::<T>()) as u64;
     let padded = size.next_multiple_of(wgpu::COPY_BUFFER_ALIGNMENT);
     let staging = dev.device.create_buffer(&wgpu::BufferDescriptor {
         label: Some("read back"),
@@ -56,7 +67,7 @@ pub fn read_back<T: bytemuck::Pod>(
     let mut enc = dev
         .device
         .create_command_encoder(&wgpu::CommandEncoderDescriptor { label: None });
-    enc.copy_buffer_to_buffer(buf, 0, &staging, 0, padded);
+    enc.copy_buffer_to_buffer(buf, offset, &staging, 0, padded);
     dev.queue.submit([enc.finish()]);
     let slice = staging.slice(..);
     let (tx, rx) = std::sync::mpsc::channel();

@@ -76,6 +76,11 @@ impl Device {
         })
     }
 
+    /// False for a CPU emulation of a GPU (lavapipe, llvmpipe, SwiftShader).
+    pub fn is_hardware(&self) -> bool {
+        self.info.device_type != wgpu::DeviceType::Cpu
+    }
+
     /// The adapter in words: name, driver and API, as summaries report it.
     pub fn describe(&self) -> String {
         describe(&self.info)

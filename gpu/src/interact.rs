@@ -1,7 +1,7 @@
-//! The fluid particles' pair sums on the device (sph-core's `interact`, fluid path).
+//! The pair sums on the device (sph-core's `interact`): fluid particles, and DBC walls.
 
 use crate::device::Device;
-use crate::kernel::{encoder, submit, Kernel};
+use crate::kernel::Kernel;
 use sph_core::interact::PairConsts;
 use sph_core::{Grid, Model};
 
@@ -20,12 +20,14 @@ impl Interact {
         }
     }
 
-    /// The derivatives of the `n` sorted particles of `packed` (11 words each) into `deriv`
-    /// ([`DERIV_WORDS`] each), from the cell ranges `start` and each particle's `cell_of`.
+    /// Records the derivatives of the `n` sorted particles of `packed` (11 words each) into
+    /// `deriv` ([`DERIV_WORDS`] each), from the cell ranges `start` and each particle's
+    /// `cell_of`.
     #[allow(clippy::too_many_arguments)]
-    pub fn run(
+    pub fn record(
         &self,
         dev: &Device,
+        enc: &mut wgpu::CommandEncoder,
         model: &Model,
         grid: &Grid,
         n: u32,
@@ -63,10 +65,9 @@ impl Interact {
             f(c.gravity[1]),
             f(c.gravity[2]),
             f(model.rho0() as f32),
+            c.dbc as u32,
         ];
-        let mut enc = encoder(dev, "interact");
         self.kernel
-            .record(dev, &mut enc, n, &words, &[packed, start, cell_of, deriv]);
-        submit(dev, enc);
+            .record(dev, enc, n, &words, &[packed, start, cell_of, deriv]);
     }
 }

@@ -1,7 +1,8 @@
-// The pair sums of each fluid particle (sph-core's interact, the fluid path): continuity with
-// density diffusion, pressure and artificial viscosity, the laminar term and gravity, gathered
-// over the neighbour cells' index ranges in the CPU backend's order. Walls and bodies are left
-// at zero here (their own stages follow).
+// The pair sums of each particle (sph-core's interact), gathered over the neighbour cells'
+// index ranges in the CPU backend's order: a fluid particle's continuity with density
+// diffusion, pressure and artificial viscosity, the laminar term and gravity; with DBC, a wall
+// particle's continuity over its fluid neighbours. mDBC walls and bodies are left at zero here
+// (their own stages follow).
 
 struct Params {
     n: u32,
@@ -32,6 +33,7 @@ struct Params {
     gy: f32,
     gz: f32,
     rho0: f32,
+    dbc: u32,
 }
 
 @group(0) @binding(0) var<uniform> prm: Params;
@@ -66,6 +68,32 @@ fn hydrostatic(dz: f32) -> f32 {
     }
     let x = prm.hyd_x * dz;
     return prm.rho0 * x * (prm.hyd_inv_gamma + x * (prm.hyd_c2 + x * prm.hyd_c3));
+}
+
+// A DBC wall particle's pairs with its fluid neighbours: continuity only.
+fn wall_range_sum(a: u32, lo: u32, hi: u32, s: vec3<f32>, acc_in: Acc) -> Acc {
+    var acc = acc_in;
+    let o = pos(a) - s;
+    let va = vel(a);
+    for (var b = lo; b < hi; b++) {
+        if bitcast<u32>(pk[11u * b + 10u]) != 0u {
+            continue;
+        }
+        let r = o - pos(b);
+        let r2 = r.x * r.x + r.y * r.y + r.z * r.z;
+        if !(r2 < prm.support2) || r2 < 1e-18 {
+            continue;
+        }
+        acc.pairs += 1u;
+        let q = sqrt(r2) * prm.inv_h;
+        let t = 1.0 - 0.5 * q;
+        let f = prm.grad * t * t * t;
+        let v = va - vel(b);
+        let vr = v.x * r.x + v.y * r.y + v.z * r.z;
+        acc.drho_v += pk[11u * b + 9u] * vr * f;
+        acc.visc = max(acc.visc, abs(prm.h * vr / (r2 + prm.eta2)));
+    }
+    return acc;
 }
 
 // The pairs of particle a with the candidates [lo, hi), seen shifted by `s`.
@@ -126,13 +154,16 @@ fn index(x: i32, y: i32, z: i32) -> u32 {
     return u32(x + i32(prm.nx) * (y + i32(prm.ny) * z));
 }
 
-fn row_sum(a: u32, x0: i32, x1: i32, y: i32, z: i32, s: vec3<f32>, acc: Acc) -> Acc {
+fn row_sum(a: u32, wall: bool, x0: i32, x1: i32, y: i32, z: i32, s: vec3<f32>, acc: Acc) -> Acc {
     let lo = start[index(x0, y, z)];
     let hi = start[index(x1, y, z) + 1u];
-    if hi > lo {
-        return range_sum(a, lo, hi, s, acc);
+    if hi <= lo {
+        return acc;
     }
-    return acc;
+    if wall {
+        return wall_range_sum(a, lo, hi, s, acc);
+    }
+    return range_sum(a, lo, hi, s, acc);
 }
 
 @compute @workgroup_size(64)
@@ -145,7 +176,10 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>) {
     for (var k = 0u; k < 8u; k++) {
         deriv[o + k] = 0.0;
     }
-    if bitcast<u32>(pk[11u * a + 10u]) != 0u {
+    let kind = bitcast<u32>(pk[11u * a + 10u]);
+    let wall = kind != 0u;
+    // Bodies (kind 2) and mDBC walls have stages of their own.
+    if kind == 2u || (wall && prm.dbc == 0u) {
         return;
     }
     let nx = i32(prm.nx);
@@ -188,20 +222,24 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>) {
                 var right = shift;
                 right.x = prm.extent_x;
                 if x0 < 0 {
-                    acc = row_sum(a, x0 + nx, nx - 1, y, z, left, acc);
+                    acc = row_sum(a, wall, x0 + nx, nx - 1, y, z, left, acc);
                 }
                 if x1 >= nx {
-                    acc = row_sum(a, 0, x1 - nx, y, z, right, acc);
+                    acc = row_sum(a, wall, 0, x1 - nx, y, z, right, acc);
                 }
             }
-            acc = row_sum(a, max(x0, 0), min(x1, nx - 1), y, z, shift, acc);
+            acc = row_sum(a, wall, max(x0, 0), min(x1, nx - 1), y, z, shift, acc);
         }
     }
     let rhoa = pk[11u * a + 3u];
+    deriv[o + 4u] = acc.visc;
+    deriv[o + 5u] = bitcast<f32>(acc.pairs);
+    if wall {
+        deriv[o + 3u] = rhoa * acc.drho_v;
+        return;
+    }
     deriv[o] = acc.ace.x + prm.gx;
     deriv[o + 1u] = acc.ace.y + prm.gy;
     deriv[o + 2u] = acc.ace.z + prm.gz;
     deriv[o + 3u] = rhoa * acc.drho_v + prm.diff * acc.drho_d;
-    deriv[o + 4u] = acc.visc;
-    deriv[o + 5u] = bitcast<f32>(acc.pairs);
 }

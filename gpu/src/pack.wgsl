@@ -14,14 +14,17 @@ struct Params {
     gamma: f32,
     c2: f32,
     mass: f32,
+    pad0: u32,
+    pad1: u32,
+    pad2: u32,
+    origin_h: vec4<i32>,
+    origin_l: vec4<u32>,
 }
 
 @group(0) @binding(0) var<uniform> prm: Params;
-// x, y, z relative to the origin; density.
-@group(0) @binding(1) var<storage, read> xr: array<vec4<f32>>;
-// vx, vy, vz; the kind's number in the fourth word's bits.
-@group(0) @binding(2) var<storage, read> vk: array<vec4<f32>>;
-@group(0) @binding(3) var<storage, read_write> packed: array<f32>;
+// Three words per particle: (x high words, ρ), (v, kind), (x low words, id).
+@group(0) @binding(1) var<storage, read> rec: array<vec4<u32>>;
+@group(0) @binding(2) var<storage, read_write> packed: array<f32>;
 
 const BUFFER: u32 = 3u;
 
@@ -46,19 +49,21 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>) {
     if i >= prm.n {
         return;
     }
-    let a = xr[i];
-    let v = vk[i];
-    let rho = a.w;
+    let a = rec[3u * i];
+    let b = rec[3u * i + 1u];
+    let x = fx_relative(fx_of(a, rec[3u * i + 2u]), Fx(prm.origin_h.xyz, prm.origin_l.xyz));
+    let v = bitcast<vec3<f32>>(b.xyz);
+    let rho = bitcast<f32>(a.w);
     let p = pressure(rho);
-    var kind = bitcast<u32>(v.w);
+    var kind = b.w;
     // Open-boundary buffers are fluid to their neighbours.
     if kind == BUFFER {
         kind = 0u;
     }
     let o = 11u * i;
-    packed[o] = a.x;
-    packed[o + 1u] = a.y;
-    packed[o + 2u] = a.z;
+    packed[o] = x.x;
+    packed[o + 1u] = x.y;
+    packed[o + 2u] = x.z;
     packed[o + 3u] = rho;
     packed[o + 4u] = v.x;
     packed[o + 5u] = v.y;

@@ -1,5 +1,5 @@
 //! The device's pair sums against the CPU backend's (sph_core::interact) on the DBC bench
-//! scenes, 2-D and 3-D, with the particles stirred (random velocities and densities) so that
+//! scenes, 2-D and 3-D, fluid and wall particles, with the particles stirred (random velocities and densities) so that
 //! every term works: pressure, artificial viscosity, diffusion with the hydrostatic
 //! correction, gravity.
 //!
@@ -65,19 +65,38 @@ fn compare(dev: &Device, name: &str, dp: f64) {
     let start = buffer::upload(dev, "start", &grid.start);
     let cell_of = buffer::upload(dev, "cell of", &grid.cell_of);
     let out = buffer::storage::<f32>(dev, "deriv", n * DERIV_WORDS);
-    Interact::new(dev).run(dev, model, &grid, n as u32, &pk, &start, &cell_of, &out);
+    let mut enc = dev
+        .device
+        .create_command_encoder(&wgpu::CommandEncoderDescriptor { label: None });
+    let k = Interact::new(dev);
+    k.record(
+        dev, &mut enc, model, &grid, n as u32, &pk, &start, &cell_of, &out,
+    );
+    dev.queue.submit([enc.finish()]);
     let got: Vec<f32> = buffer::read_back(dev, &out, n * DERIV_WORDS).unwrap();
 
     let g = model.g_abs();
     let rho0 = model.rho0();
-    let (mut worst_a, mut worst_d, mut fluid) = (0.0f64, 0.0f64, 0);
+    let (mut worst_a, mut worst_d, mut fluid, mut walls) = (0.0f64, 0.0f64, 0, 0);
     for (i, c) in cpu.iter().enumerate() {
+        let d = &got[DERIV_WORDS * i..DERIV_WORDS * (i + 1)];
+        assert_eq!(d[5].to_bits(), c.pairs, "{name}: particle {i} pairs");
         if p.kind[i] != Kind::Fluid {
+            // A DBC wall particle: continuity over its fluid neighbours, no acceleration.
+            walls += (c.pairs > 0) as usize;
+            assert_eq!(&d[..3], &[0.0; 3], "{name}: wall {i} ace");
+            let dd = (d[3] as f64 - c.drho as f64).abs();
+            let scale = (c.drho as f64).abs() + rho0 * 1e-3;
+            worst_d = worst_d.max(dd / scale);
+            assert!(
+                dd <= 1e-5 * scale,
+                "{name}: wall {i} drho {} vs {}",
+                d[3],
+                c.drho
+            );
             continue;
         }
         fluid += 1;
-        let d = &got[DERIV_WORDS * i..DERIV_WORDS * (i + 1)];
-        assert_eq!(d[5].to_bits(), c.pairs, "{name}: particle {i} pairs");
         let da = (0..3)
             .map(|k| (d[k] as f64 - c.ace[k] as f64).powi(2))
             .sum::<f64>()
@@ -111,7 +130,7 @@ fn compare(dev: &Device, name: &str, dp: f64) {
         );
     }
     println!(
-        "{name}: {fluid} fluid particles, acceleration within {worst_a:.1e}, dρ/dt within {worst_d:.1e} of their scales"
+        "{name}: {fluid} fluid particles and {walls} wet DBC wall particles, acceleration within {worst_a:.1e}, dρ/dt within {worst_d:.1e} of their scales"
     );
 }
 

@@ -1,8 +1,9 @@
 //! The device's equation of state and neighbour records against the CPU backend's, on a 2-D
 //! dam break (Tait, γ = 7) and a 2-D still tank with a linear EOS.
 //!
-//! Reference: the CPU backend (sph_core::interact::pack). Positions, densities, velocities and
-//! kinds must match bit for bit (the same f32 words moved); P/ρ, 1/ρ and m/ρ within 3 ulp
+//! Reference: the CPU backend (sph_core::interact::pack). Positions (the device's two-word
+//! positions less the origin, rounded once), densities, velocities and kinds must match bit
+//! for bit; P/ρ, 1/ρ and m/ρ within 3 ulp
 //! (Vulkan allows 2.5 ulp for a division; the pressure's multiplications are exact).
 //!
 //! Runs on any adapter wgpu finds. Without one it is skipped with a message, unless
@@ -25,11 +26,13 @@ fn compare(dev: &Device, name: &str, dp: f64, edit: impl Fn(&mut scenarios::scen
     let mut cpu = vec![];
     sph_core::interact::pack(model, p, &press, &mut cpu);
 
-    let (xr, vk) = gpu::device_arrays(p, model.domain.min);
-    let xr = buffer::upload(dev, "xr", &xr);
-    let vk = buffer::upload(dev, "vk", &vk);
+    let rec = buffer::upload(dev, "records", &gpu::records(p));
     let out = buffer::storage::<Packed>(dev, "packed", p.len());
-    Pack::new(dev).run(dev, model, p.len() as u32, &xr, &vk, &out);
+    let mut enc = dev
+        .device
+        .create_command_encoder(&wgpu::CommandEncoderDescriptor { label: None });
+    Pack::new(dev).record(dev, &mut enc, model, p.len() as u32, &rec, &out);
+    dev.queue.submit([enc.finish()]);
     let words: Vec<u32> = buffer::read_back(dev, &out, 11 * p.len()).unwrap();
     let mut worst = 0;
     for (i, c) in cpu.iter().enumerate() {

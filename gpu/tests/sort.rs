@@ -4,8 +4,8 @@
 //! side, some moved one period over.
 //!
 //! Reference: the CPU sort. The cell ranges, the permutation, the reordered arrays and the
-//! fluid counts must be identical (a wrapped coordinate within the f32 rounding of the period's
-//! length): the device
+//! fluid counts must be identical (positions within 2e-12 m: the device's fixed-point unit,
+//! 2⁻⁴⁰ m, and the host's f64 rounding): the device
 //! bins f32 positions relative to the origin, the CPU f64 ones, and a particle within 1e-4 of a
 //! cell's width from a face could fall on the other side; the test counts such particles and
 //! moves them off the faces first, so any difference is the sort's.
@@ -64,50 +64,56 @@ fn compare(dev: &Device, name: &str, dp: f64) {
             }
         }
     }
-    let (xr, vk) = gpu::device_arrays(&p, grid.origin);
-    let xr = buffer::upload(dev, "xr", &xr);
-    let vk = buffer::upload(dev, "vk", &vk);
-    let sort = Sort::new(dev);
-    let sorted = sort.run(dev, &grid, n as u32, &xr);
-    let start: Vec<u32> = buffer::read_back(dev, &sorted.start, grid.n_cells() + 1).unwrap();
+    let rec = buffer::upload(dev, "records", &gpu::records(&p));
+    let mut sort = Sort::new(dev, &grid);
+    let kept_gpu = sort.run(dev, n as u32, &rec).unwrap();
+    let start: Vec<u32> = buffer::read_back(dev, &sort.start, grid.n_cells() + 1).unwrap();
     let ids_before = p.id.clone();
     let dropped = grid.sort(&mut p);
     let kept = n - dropped;
-    let perm: Vec<u32> = buffer::read_back(dev, &sorted.perm, kept).unwrap();
+    assert_eq!(kept_gpu as usize, kept, "{name}: kept");
+    let perm: Vec<u32> = buffer::read_back(dev, &sort.perm, kept).unwrap();
     assert_eq!(start, grid.start, "{name}: cell ranges");
     let gpu_ids: Vec<u32> = perm.iter().map(|&i| ids_before[i as usize]).collect();
     assert_eq!(gpu_ids, p.id, "{name}: permutation");
 
-    // The arrays in cell order and the fluid counts, against the CPU's sorted particles.
-    let re = sort.reorder(dev, &sorted, kept as u32, &xr, &vk);
-    let (want_xr, want_vk) = gpu::device_arrays(&p, grid.origin);
-    let got_xr: Vec<[f32; 4]> = buffer::read_back(dev, &re.xr, kept).unwrap();
-    let got_vk: Vec<[f32; 4]> = buffer::read_back(dev, &re.vk, kept).unwrap();
-    let fluid_before: Vec<u32> = buffer::read_back(dev, &re.fluid_before, kept + 1).unwrap();
-    // A particle wrapped across a periodic side was wrapped in f32 on the device and in f64 on
-    // the host: its coordinate may differ by the rounding of a number the size of the period.
-    let tol: Vec<f64> = (0..3)
-        .map(|a| 2.0 * grid.extent[a] * f32::EPSILON as f64)
-        .collect();
+    // The records in cell order and the fluid counts, against the CPU's sorted particles.
+    let out = buffer::storage::<[u32; 4]>(dev, "sorted", kept * gpu::RECORD_LEN);
+    let mut enc = dev
+        .device
+        .create_command_encoder(&wgpu::CommandEncoderDescriptor { label: None });
+    sort.reorder(dev, &mut enc, kept as u32, &rec, &out);
+    dev.queue.submit([enc.finish()]);
+    let got: Vec<[u32; 4]> = buffer::read_back(dev, &out, kept * gpu::RECORD_LEN).unwrap();
+    let cell_of: Vec<u32> = buffer::read_back(dev, &sort.cell_of, kept).unwrap();
+    assert_eq!(cell_of, grid.cell_of, "{name}: cells in slot order");
+    let fluid_before: Vec<u32> =
+        buffer::read_back(dev, &sort.fluid_before(dev, kept as u32, &out), kept + 1).unwrap();
+    let mut q = sph_core::Particles::default();
+    gpu::from_records(&got, &mut q);
+    // The device holds positions in units of 2⁻⁴⁰ m (a wrap across a periodic side is exact
+    // there), the host in f64: within one unit and the f64 rounding of the host's wrap.
+    let tol = 2e-12;
     let mut worst = 0.0f64;
     for k in 0..kept {
         for a in 0..3 {
-            let d = (got_xr[k][a] as f64 - want_xr[k][a] as f64).abs();
+            let d = (q.pos[k][a] - p.pos[k][a]).abs();
             worst = worst.max(d);
             assert!(
-                d <= tol[a],
+                d <= tol,
                 "{name}: slot {k} coordinate {a}: {} vs {}",
-                got_xr[k][a],
-                want_xr[k][a]
+                q.pos[k][a],
+                p.pos[k][a]
             );
         }
         assert_eq!(
-            got_xr[k][3].to_bits(),
-            want_xr[k][3].to_bits(),
+            q.rho[k].to_bits(),
+            p.rho[k].to_bits(),
             "{name}: slot {k} density"
         );
-        let same = (0..4).all(|a| got_vk[k][a].to_bits() == want_vk[k][a].to_bits());
-        assert!(same, "{name}: slot {k} velocity or kind");
+        assert_eq!(q.vel[k], p.vel[k], "{name}: slot {k} velocity");
+        assert_eq!(q.kind[k], p.kind[k], "{name}: slot {k} kind");
+        assert_eq!(q.id[k], p.id[k], "{name}: slot {k} id");
     }
     assert_eq!(
         fluid_before, grid.fluid_before,

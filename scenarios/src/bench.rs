@@ -31,9 +31,16 @@ impl BenchResult {
     }
 }
 
-pub fn bench(case: &str, warmup: u64, steps: u64) -> Result<BenchResult, String> {
+/// `steps` steps of the built-in `case` after `warmup`, on `backend`.
+pub fn bench(
+    case: &str,
+    warmup: u64,
+    steps: u64,
+    backend: crate::scene::BackendKind,
+) -> Result<BenchResult, String> {
     let text = crate::builtin::get(case).ok_or_else(|| format!("no built-in bench case {case}"))?;
-    let scene = crate::validate::parse(text).map_err(|e| e.to_string())?;
+    let mut scene = crate::validate::parse(text).map_err(|e| e.to_string())?;
+    scene.physics.backend = backend;
     let mut b = build(&scene, None).map_err(|e| e.to_string())?;
     let mut sim = Simulation::of(&mut b).map_err(|e| e.to_string())?;
     for _ in 0..warmup {

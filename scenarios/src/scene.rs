@@ -86,6 +86,20 @@ pub enum WallKind {
     Mdbc,
 }
 
+/// Which backend computes the step.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum BackendKind {
+    /// The CPU backend (rayon): runs every scene.
+    #[default]
+    Cpu,
+    /// The device backend (wgpu); a scene it cannot run yet is refused, naming the feature.
+    Gpu,
+    /// The device where a GPU adapter is present and the scene is one it runs, else the CPU;
+    /// the summary says which and why.
+    Auto,
+}
+
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Slip {
@@ -128,6 +142,8 @@ pub struct Physics {
     pub rho_max_ratio: f64,
     /// The run stops if dt falls below this fraction of the initial dt.
     pub dt_min_ratio: f64,
+    /// cpu (default), gpu or auto; `--backend` on the command line overrides it.
+    pub backend: BackendKind,
 }
 
 impl Physics {
@@ -175,6 +191,7 @@ impl Default for Physics {
             rho_min_ratio: 0.7,
             rho_max_ratio: 1.3,
             dt_min_ratio: 0.01,
+            backend: BackendKind::Cpu,
         }
     }
 }

@@ -6,9 +6,7 @@ use crate::build::Built;
 use crate::checkpoint::{self, Counters, Saved};
 use crate::validate::SceneError;
 use coupling::{BodyRecord, Coupler};
-use sph_core::{
-    BodyMotion, Compute, Cpu, Grid, Instability, Model, OpenBoundaries, State, StepReport,
-};
+use sph_core::{BodyMotion, Compute, Grid, Instability, Model, OpenBoundaries, State, StepReport};
 
 pub struct Simulation {
     model: Model,
@@ -16,6 +14,8 @@ pub struct Simulation {
     compute: Box<dyn Compute>,
     open: Option<OpenBoundaries>,
     bodies: Option<Coupler>,
+    /// Why `auto` chose the backend it did.
+    backend_note: Option<String>,
 }
 
 /// What an observer reads: the particles up to date and in cell order, with their grid.
@@ -43,6 +43,7 @@ impl Simulation {
             compute,
             open,
             bodies,
+            backend_note: None,
         };
         if let Some(c) = sim.bodies.as_mut() {
             c.place(sim.compute.bodies(&sim.state.particles));
@@ -51,11 +52,14 @@ impl Simulation {
         sim
     }
 
-    /// The CPU simulation of a built scene. Takes the initial state and the open boundaries
-    /// out of `built`; its scene and particle counts stay there.
+    /// The simulation of a built scene on the backend its `physics.backend` names (see
+    /// [`crate::backend`]). Takes the initial state and the open boundaries out of `built`;
+    /// its scene and particle counts stay there.
     pub fn of(built: &mut Built) -> Result<Self, SceneError> {
-        let compute = Box::new(Cpu::new(&built.model));
-        Simulation::on(built, compute)
+        let (compute, note) = crate::backend::compute(built)?;
+        let mut sim = Simulation::on(built, compute)?;
+        sim.backend_note = note;
+        Ok(sim)
     }
 
     /// [`Simulation::of`] on the backend `compute`.
@@ -148,8 +152,12 @@ impl Simulation {
         checkpoint::encode(&self.state, counters, bodies)
     }
 
+    /// The backend in words (with the adapter on a device), and why `auto` chose it.
     pub fn backend(&self) -> String {
-        self.compute.describe()
+        match &self.backend_note {
+            Some(n) => format!("{}; {n}", self.compute.describe()),
+            None => self.compute.describe(),
+        }
     }
 
     pub fn bytes_per_particle(&self) -> f64 {

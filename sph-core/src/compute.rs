@@ -9,6 +9,7 @@
 
 use crate::bodies::{BodyParticles, Stage};
 use crate::grid::Grid;
+use crate::guard::Instability;
 use crate::model::Model;
 use crate::open::OpenBoundaries;
 use crate::particles::Particles;
@@ -67,8 +68,19 @@ pub trait Compute: Send {
     fn restore(&mut self, p: &mut Particles);
 
     /// Index of the fluid particle with the largest acceleration in the last forces (where a
-    /// collapsing dt is reported).
-    fn fastest(&self, p: &Particles) -> usize;
+    /// collapsing dt is reported); a device backend brings `p` up to date first.
+    fn fastest(&mut self, p: &mut Particles) -> usize;
+
+    /// The instability guard at the end of a step ([`crate::guard::check`]: the first fluid
+    /// particle that is not finite or outside the density band). On a failure a device
+    /// backend has brought `p` up to date, so the message names the particle where it is.
+    fn guard(
+        &mut self,
+        model: &Model,
+        p: &mut Particles,
+        time: f64,
+        step: u64,
+    ) -> Result<(), Instability>;
 
     /// The open boundaries' buffer update after a step of length dt (same particle order as
     /// the step).

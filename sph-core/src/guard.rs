@@ -156,6 +156,18 @@ pub fn check(model: &Model, p: &Particles, time: f64, step: u64) -> Result<(), I
     })
 }
 
+/// Index of the fluid particle with the largest acceleration (a NaN counts as the largest).
+pub fn fastest(ace: impl Iterator<Item = [f32; 3]>, kind: &[Kind]) -> usize {
+    let mut best = (0usize, -1.0f32);
+    for (i, (a, &k)) in ace.zip(kind).enumerate() {
+        let a2 = a[0] * a[0] + a[1] * a[1] + a[2] * a[2];
+        if k == Kind::Fluid && (a2 > best.1 || a2.is_nan()) {
+            best = (i, if a2.is_nan() { f32::INFINITY } else { a2 });
+        }
+    }
+    best.0
+}
+
 /// Largest fluid speed (m/s).
 pub fn max_speed(p: &Particles) -> f64 {
     (0..p.len())

@@ -51,7 +51,8 @@ pub fn step(
     };
     let dt_next = pre.dt.min(cor.dt).min(dt_bodies);
     let time = t0 + dt;
-    let failure = guard::check(model, p, time, state.step + 1)
+    let failure = c
+        .guard(model, p, time, state.step + 1)
         .err()
         .or_else(|| dt_collapse(model, c, p, dt_next, time, state.step + 1))
         .or_else(|| {
@@ -100,8 +101,8 @@ fn half_step<'b>(
 
 fn dt_collapse(
     model: &Model,
-    c: &dyn Compute,
-    p: &Particles,
+    c: &mut dyn Compute,
+    p: &mut Particles,
     dt_next: f64,
     time: f64,
     step: u64,

@@ -1,6 +1,6 @@
 //! The command line: every verb, its arguments and their checks (clap).
 
-use clap::{Args, Parser, Subcommand};
+use clap::{Args, Parser, Subcommand, ValueEnum};
 use std::path::PathBuf;
 
 #[derive(Parser)]
@@ -74,6 +74,28 @@ pub fn memory(s: &str) -> Result<f64, String> {
     }
 }
 
+/// Which backend computes the step (overrides the scene's `physics.backend`).
+#[derive(Clone, Copy, Debug, ValueEnum)]
+pub enum Backend {
+    /// The CPU backend (rayon): runs every scene.
+    Cpu,
+    /// The device backend (wgpu); refuses a scene it does not run yet, naming the feature.
+    Gpu,
+    /// The GPU where a hardware adapter is present and the scene is one it runs, else the CPU.
+    Auto,
+}
+
+impl Backend {
+    pub fn kind(self) -> scenarios::scene::BackendKind {
+        use scenarios::scene::BackendKind as K;
+        match self {
+            Backend::Cpu => K::Cpu,
+            Backend::Gpu => K::Gpu,
+            Backend::Auto => K::Auto,
+        }
+    }
+}
+
 #[derive(Args, Default)]
 pub struct RunArgs {
     pub scene: Option<String>,
@@ -99,6 +121,9 @@ pub struct RunArgs {
     /// default: the memory available).
     #[arg(long, value_parser = memory)]
     pub max_memory: Option<f64>,
+    /// Which backend computes the step (default: the scene's physics.backend, else cpu).
+    #[arg(long, value_enum)]
+    pub backend: Option<Backend>,
 }
 
 #[derive(Args)]
@@ -127,6 +152,9 @@ pub struct BenchArgs {
     pub warmup: u64,
     #[arg(long)]
     pub threads: Option<usize>,
+    /// Which backend computes the step (default: cpu).
+    #[arg(long, value_enum, default_value = "cpu")]
+    pub backend: Backend,
 }
 
 #[derive(Args)]

@@ -13,7 +13,7 @@ use studies::{body_plot::ForcePlots, compare, compare_pair, compare_waves};
 
 pub fn run(a: RunArgs) -> ExitCode {
     threads(a.threads);
-    let (built, resume, out) = if let Some(dir) = a.resume {
+    let (mut built, resume, out) = if let Some(dir) = a.resume {
         match checkpoint::resume(&dir) {
             Ok((b, saved)) => (b, Some(saved), dir),
             Err(e) => return fail(2, &e),
@@ -30,6 +30,9 @@ pub fn run(a: RunArgs) -> ExitCode {
             .unwrap_or_else(|| PathBuf::from("runs").join(&b.scene.name));
         (b, None, out)
     };
+    if let Some(b) = a.backend {
+        built.scene.physics.backend = b.kind();
+    }
     eprintln!(
         "spindrift: {} ({}-D, dp = {} m, {} particles) -> {}",
         built.scene.name,
@@ -109,7 +112,7 @@ pub fn bench(a: BenchArgs) -> ExitCode {
     let steps = a
         .steps
         .unwrap_or(if case == "bench-3d" { 100 } else { 400 });
-    match bench::bench(case, a.warmup, steps) {
+    match bench::bench(case, a.warmup, steps, a.backend.kind()) {
         Ok(r) => {
             r.print();
             ExitCode::SUCCESS

@@ -1,6 +1,6 @@
 // Binning: wraps periodic coordinates, gives each particle its cell (0xffffffff outside the
 // domain) and counts the particles of each cell. The cell rule is sph-core's Grid::sort, on the
-// f32 positions relative to the origin.
+// position relative to the origin in one f32 word (the pair loop's).
 
 struct Params {
     n: u32,
@@ -14,24 +14,19 @@ struct Params {
     inv_cell: vec4<f32>,
     extent: vec4<f32>,
     periodic: vec4<u32>,
+    origin_h: vec4<i32>,
+    origin_l: vec4<u32>,
+    period_h: vec4<i32>,
+    period_l: vec4<u32>,
 }
 
 @group(0) @binding(0) var<uniform> prm: Params;
-@group(0) @binding(1) var<storage, read_write> xr: array<vec4<f32>>;
+// Three words per particle: (x high words, ρ), (v, kind), (x low words, id).
+@group(0) @binding(1) var<storage, read_write> rec: array<vec4<u32>>;
 @group(0) @binding(2) var<storage, read_write> cell: array<u32>;
 @group(0) @binding(3) var<storage, read_write> count: array<atomic<u32>>;
 
 const OUT: u32 = 0xffffffffu;
-
-fn wrap(v: f32, ext: f32) -> f32 {
-    if v < 0.0 {
-        return v + ext;
-    }
-    if v >= ext {
-        return v - ext;
-    }
-    return v;
-}
 
 @compute @workgroup_size(64)
 fn main(@builtin(global_invocation_id) gid: vec3<u32>) {
@@ -39,16 +34,30 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>) {
     if i >= prm.n {
         return;
     }
-    var p = xr[i];
-    if prm.periodic.x == 1u {
-        p.x = wrap(p.x, prm.extent.x);
+    let a = rec[3u * i];
+    let c = rec[3u * i + 2u];
+    var x = fx_of(a, c);
+    let o = Fx(prm.origin_h.xyz, prm.origin_l.xyz);
+    var r = fx_relative(x, o);
+    // One period back or forward where a periodic coordinate left its side (exact).
+    let per = vec3<bool>(prm.periodic.x == 1u, prm.periodic.y == 1u, false);
+    let below = per & (r < vec3<f32>(0.0));
+    let above = per & (r >= prm.extent.xyz);
+    if any(below | above) {
+        let zero = Fx(vec3<i32>(0), vec3<u32>(0u));
+        let period = Fx(prm.period_h.xyz, prm.period_l.xyz);
+        let back = fx_neg(period);
+        let shift = Fx(
+            select(select(zero.h, back.h, above), period.h, below),
+            select(select(zero.l, back.l, above), period.l, below),
+        );
+        x = fx_sum(x, shift);
+        rec[3u * i] = vec4<u32>(bitcast<vec3<u32>>(x.h), a.w);
+        rec[3u * i + 2u] = vec4<u32>(x.l, c.w);
+        r = fx_relative(x, o);
     }
-    if prm.periodic.y == 1u {
-        p.y = wrap(p.y, prm.extent.y);
-    }
-    xr[i] = p;
     let n = vec3<f32>(f32(prm.nx), f32(prm.ny), f32(prm.nz));
-    var v = p.xyz * prm.inv_cell.xyz;
+    var v = r * prm.inv_cell.xyz;
     // After a wrap, rounding can land exactly on the far edge.
     if prm.periodic.x == 1u && v.x >= n.x && v.x < n.x + 1e-6 {
         v.x = n.x - 0.5;
@@ -62,8 +71,8 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>) {
         cell[i] = OUT;
         return;
     }
-    let c = vec3<u32>(v);
-    let k = c.x + prm.nx * (c.y + prm.ny * c.z);
+    let k3 = vec3<u32>(v);
+    let k = k3.x + prm.nx * (k3.y + prm.ny * k3.z);
     cell[i] = k;
     atomicAdd(&count[k], 1u);
 }

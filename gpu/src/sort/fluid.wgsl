@@ -3,7 +3,8 @@
 // Grid::fluid_before).
 
 @group(0) @binding(0) var<uniform> prm: Params;
-@group(0) @binding(1) var<storage, read> vk: array<vec4<f32>>;
+// The sorted records, three words per particle (kind in the second's fourth word).
+@group(0) @binding(1) var<storage, read> rec: array<vec4<u32>>;
 @group(0) @binding(2) var<storage, read_write> flags: array<u32>;
 
 @compute @workgroup_size(64)
@@ -13,7 +14,7 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>) {
         return;
     }
     var f = 0u;
-    if k + 1u < prm.n && bitcast<u32>(vk[k].w) == 0u {
+    if k + 1u < prm.n && rec[3u * k + 1u].w == 0u {
         f = 1u;
     }
     flags[k] = f;

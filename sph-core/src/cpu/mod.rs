@@ -201,15 +201,18 @@ impl Compute for Cpu {
         self.sorted = true;
     }
 
-    fn fastest(&self, p: &Particles) -> usize {
-        let mut best = (0usize, -1.0f32);
-        for (i, (d, &k)) in self.deriv.iter().zip(&p.kind).enumerate() {
-            let a2 = d.ace[0] * d.ace[0] + d.ace[1] * d.ace[1] + d.ace[2] * d.ace[2];
-            if k == Kind::Fluid && (a2 > best.1 || a2.is_nan()) {
-                best = (i, if a2.is_nan() { f32::INFINITY } else { a2 });
-            }
-        }
-        best.0
+    fn fastest(&mut self, p: &mut Particles) -> usize {
+        crate::guard::fastest(self.deriv.iter().map(|d| d.ace), &p.kind)
+    }
+
+    fn guard(
+        &mut self,
+        model: &Model,
+        p: &mut Particles,
+        time: f64,
+        step: u64,
+    ) -> Result<(), crate::guard::Instability> {
+        crate::guard::check(model, p, time, step)
     }
 
     fn open_update(&mut self, open: &OpenBoundaries, model: &Model, state: &mut State, dt: f64) {

@@ -1,0 +1,328 @@
+//! The device backend: the stages strung into sph-core's [`Compute`] seam. The particles live
+//! on the device between steps as three-word records (see [`crate::RECORD_LEN`]); a step reads
+//! back a handful of numbers (the kept count after a sort, the time-step extremes of each
+//! force evaluation, the guard's word), never a particle array. The host's particle arrays are
+//! brought up to date only where an observer reads them ([`Compute::read_back`],
+//! [`Compute::view`]) or a step failed.
+
+use crate::damp::{Damp, MAX_ZONES};
+use crate::device::Device;
+use crate::integrate::Integrate;
+use crate::interact::{Interact, DERIV_WORDS};
+use crate::kernel::{encoder, submit};
+use crate::pack::Pack;
+use crate::reduce::Reduce;
+use crate::sort::Sort;
+use crate::{buffer, GpuError, RECORD_LEN};
+use sph_core::guard::Instability;
+use sph_core::{
+    BodyParticles, Compute, Forces, Grid, Kind, Model, OpenBoundaries, Particles, Stage, State,
+    WallTreatment,
+};
+
+/// Bytes of one packed neighbour record (sph-core's `Packed`).
+const PACKED_BYTES: usize = 44;
+
+pub struct Gpu {
+    dev: Device,
+    grid: Grid,
+    sort: Sort,
+    pack: Pack,
+    interact: Interact,
+    integrate: Integrate,
+    reduce: Reduce,
+    damp: Damp,
+    /// Particles on the device, and how many its buffers hold.
+    n: u32,
+    capacity: usize,
+    /// The records, and the records at the start of the step (the sort's scratch before it).
+    rec: wgpu::Buffer,
+    rec0: wgpu::Buffer,
+    packed: wgpu::Buffer,
+    deriv: wgpu::Buffer,
+    /// True once the host's particles are on the device (false after [`Compute::reset`]).
+    uploaded: bool,
+    /// True while the order matches the positions (no move since the last sort).
+    sorted: bool,
+    /// No bodies run on the device yet: always empty.
+    bodies: BodyParticles,
+}
+
+/// What the device backend does not run yet, in the words of the scene file, or None.
+pub fn unsupported(model: &Model, p: &Particles) -> Option<String> {
+    if let WallTreatment::Mdbc { .. } = model.walls {
+        return Some("physics.walls = \"mdbc\" (the device runs DBC walls so far)".into());
+    }
+    if p.kind.contains(&Kind::Body) {
+        return Some("bodies (the device runs fluid and fixed walls so far)".into());
+    }
+    if p.kind.contains(&Kind::Buffer) {
+        return Some("inlet / outlet (open boundaries do not run on the device yet)".into());
+    }
+    if model.damping.len() > MAX_ZONES {
+        return Some(format!(
+            "damping: {} zones (the device takes at most {MAX_ZONES})",
+            model.damping.len()
+        ));
+    }
+    None
+}
+
+impl Gpu {
+    /// The device backend for `model` on `dev`, or a refusal naming the first feature of the
+    /// scene (its `model` and initial particles `p`) the device does not run yet.
+    pub fn new(dev: Device, model: &Model, p: &Particles) -> Result<Self, GpuError> {
+        if let Some(feature) = unsupported(model, p) {
+            return Err(GpuError::Unsupported(feature));
+        }
+        let grid = Grid::new(model);
+        let sort = Sort::new(&dev, &grid);
+        let tiny = |label| buffer::storage::<u32>(&dev, label, 1);
+        Ok(Gpu {
+            pack: Pack::new(&dev),
+            interact: Interact::new(&dev),
+            integrate: Integrate::new(&dev),
+            reduce: Reduce::new(&dev),
+            damp: Damp::new(&dev),
+            rec: tiny("records"),
+            rec0: tiny("records at n"),
+            packed: tiny("packed"),
+            deriv: tiny("deriv"),
+            grid,
+            sort,
+            dev,
+            n: 0,
+            capacity: 0,
+            uploaded: false,
+            sorted: false,
+            bodies: BodyParticles::default(),
+        })
+    }
+
+    /// The adapter in words.
+    pub fn adapter(&self) -> String {
+        self.dev.describe()
+    }
+
+    fn reserve(&mut self, n: usize) {
+        if n <= self.capacity {
+            return;
+        }
+        let dev = &self.dev;
+        self.rec0 = buffer::storage::<[u32; 4]>(dev, "records at n", n * RECORD_LEN);
+        self.packed = buffer::storage::<u8>(dev, "packed", n * PACKED_BYTES);
+        self.deriv = buffer::storage::<f32>(dev, "deriv", n * DERIV_WORDS);
+        self.capacity = n;
+    }
+
+    fn upload(&mut self, p: &Particles) {
+        self.reserve(p.len());
+        self.rec = buffer::upload(&self.dev, "records", &crate::records(p));
+        if p.len() < self.capacity {
+            // Keep the record buffers the same size: they swap after each sort.
+            let full =
+                buffer::storage::<[u32; 4]>(&self.dev, "records", self.capacity * RECORD_LEN);
+            let mut enc = encoder(&self.dev, "upload");
+            enc.copy_buffer_to_buffer(&self.rec, 0, &full, 0, (p.len() * RECORD_LEN * 16) as u64);
+            submit(&self.dev, enc);
+            self.rec = full;
+        }
+        self.n = p.len() as u32;
+        self.uploaded = true;
+        self.sorted = false;
+    }
+
+    /// The host's particles from the device (in the device's order).
+    fn download(&self, p: &mut Particles) {
+        let rec: Vec<[u32; 4]> =
+            buffer::read_back(&self.dev, &self.rec, self.n as usize * RECORD_LEN)
+                .unwrap_or_else(|e| fail(e));
+        crate::from_records(&rec, p);
+    }
+
+    fn bytes(&self) -> usize {
+        self.n as usize * RECORD_LEN * 16
+    }
+}
+
+/// A device that stops answering mid-run cannot be recovered from; its message names it.
+fn fail(e: GpuError) -> ! {
+    panic!("{e}")
+}
+
+impl Compute for Gpu {
+    fn describe(&self) -> String {
+        format!("gpu (wgpu: {})", self.dev.describe())
+    }
+
+    fn sort(&mut self, _model: &Model, state: &mut State) -> usize {
+        if !self.uploaded {
+            self.upload(&state.particles);
+        }
+        if self.sorted {
+            return 0;
+        }
+        let kept = self
+            .sort
+            .run(&self.dev, self.n, &self.rec)
+            .unwrap_or_else(|e| fail(e));
+        let mut enc = encoder(&self.dev, "reorder");
+        self.sort
+            .reorder(&self.dev, &mut enc, kept, &self.rec, &self.rec0);
+        submit(&self.dev, enc);
+        std::mem::swap(&mut self.rec, &mut self.rec0);
+        let dropped = (self.n - kept) as usize;
+        if dropped > 0 {
+            state.removed_out_of_domain += dropped as u64;
+            state.first_removal_time.get_or_insert(state.time);
+        }
+        self.n = kept;
+        self.sorted = true;
+        dropped
+    }
+
+    fn begin_step(&mut self, _p: &Particles) {
+        let mut enc = encoder(&self.dev, "begin step");
+        enc.copy_buffer_to_buffer(&self.rec, 0, &self.rec0, 0, self.bytes() as u64);
+        submit(&self.dev, enc);
+        self.sorted = false;
+    }
+
+    fn forces(
+        &mut self,
+        model: &Model,
+        _stage: Stage,
+        _ghosts: &[[f32; 3]],
+        _p: &mut Particles,
+    ) -> Forces {
+        let dev = &self.dev;
+        let mut enc = encoder(dev, "forces");
+        self.pack
+            .record(dev, &mut enc, model, self.n, &self.rec, &self.packed);
+        self.interact.record(
+            dev,
+            &mut enc,
+            model,
+            &self.grid,
+            self.n,
+            &self.packed,
+            &self.sort.start,
+            &self.sort.cell_of,
+            &self.deriv,
+        );
+        self.reduce
+            .record_forces(dev, &mut enc, self.n, &self.deriv, &self.rec);
+        submit(dev, enc);
+        let e = self.reduce.extremes(dev).unwrap_or_else(|e| fail(e));
+        Forces {
+            dt: e.dt(model),
+            pairs: e.pairs,
+        }
+    }
+
+    fn predict(&mut self, model: &Model, dt: f64, _p: &mut Particles) {
+        let mut enc = encoder(&self.dev, "predict");
+        let bufs = [&self.rec, &self.deriv];
+        self.integrate
+            .predict(&self.dev, &mut enc, model, dt, self.n, bufs);
+        submit(&self.dev, enc);
+    }
+
+    fn correct(&mut self, model: &Model, dt: f64, _p: &mut Particles) {
+        let mut enc = encoder(&self.dev, "correct");
+        let bufs = [&self.rec, &self.deriv, &self.rec0];
+        self.integrate
+            .correct(&self.dev, &mut enc, model, dt, self.n, bufs);
+        submit(&self.dev, enc);
+    }
+
+    fn bodies(&mut self, _p: &Particles) -> &mut BodyParticles {
+        &mut self.bodies
+    }
+
+    fn place_bodies(&mut self, _p: &mut Particles) {}
+
+    fn damp(&mut self, model: &Model, dt: f64, _p: &mut Particles) {
+        if model.damping.is_empty() {
+            return;
+        }
+        let mut enc = encoder(&self.dev, "damp");
+        self.damp
+            .record(&self.dev, &mut enc, &model.damping, dt, self.n, &self.rec);
+        submit(&self.dev, enc);
+    }
+
+    fn restore(&mut self, _p: &mut Particles) {
+        let mut enc = encoder(&self.dev, "restore");
+        enc.copy_buffer_to_buffer(&self.rec0, 0, &self.rec, 0, self.bytes() as u64);
+        submit(&self.dev, enc);
+        self.sorted = true;
+    }
+
+    fn fastest(&mut self, p: &mut Particles) -> usize {
+        self.download(p);
+        let n = self.n as usize;
+        let d: Vec<f32> =
+            buffer::read_back(&self.dev, &self.deriv, n * DERIV_WORDS).unwrap_or_else(|e| fail(e));
+        let ace = d.chunks_exact(DERIV_WORDS).map(|d| [d[0], d[1], d[2]]);
+        sph_core::guard::fastest(ace, &p.kind)
+    }
+
+    fn guard(
+        &mut self,
+        model: &Model,
+        p: &mut Particles,
+        time: f64,
+        step: u64,
+    ) -> Result<(), Instability> {
+        let mut enc = encoder(&self.dev, "guard");
+        self.reduce
+            .record_guard(&self.dev, &mut enc, model, self.n, &self.rec);
+        submit(&self.dev, enc);
+        let bad = self
+            .reduce
+            .unstable(&self.dev, self.n)
+            .unwrap_or_else(|e| fail(e));
+        if bad.is_none() {
+            return Ok(());
+        }
+        // The host's guard finds the same particle and words the message.
+        self.download(p);
+        sph_core::guard::check(model, p, time, step)
+    }
+
+    fn open_update(
+        &mut self,
+        _open: &OpenBoundaries,
+        _model: &Model,
+        _state: &mut State,
+        _dt: f64,
+    ) {
+        // Scenes with open boundaries are refused by `Gpu::new`.
+    }
+
+    fn read_back(&mut self, state: &mut State) {
+        if self.uploaded {
+            self.download(&mut state.particles);
+        }
+    }
+
+    fn view(&mut self, model: &Model, state: &mut State) -> &Grid {
+        self.sort(model, state);
+        self.download(&mut state.particles);
+        // The host's grid over the device's order (the same cells, so the order stays).
+        self.grid.sort(&mut state.particles);
+        &self.grid
+    }
+
+    fn reset(&mut self, _model: &Model) {
+        self.uploaded = false;
+        self.sorted = false;
+    }
+
+    fn bytes_per_particle(&self, n: usize) -> f64 {
+        let per = 2 * RECORD_LEN * 16 + PACKED_BYTES + DERIV_WORDS * 4 + 3 * 4;
+        let cells = (self.grid.n_cells() + 1) * 2 * 4;
+        per as f64 + cells as f64 / n.max(1) as f64
+    }
+}

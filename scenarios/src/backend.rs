@@ -1,0 +1,56 @@
+//! Which backend computes a built scene: its `physics.backend` (the command line's `--backend`
+//! writes it). `gpu` on a scene the device does not run yet, or on a machine with no adapter,
+//! is refused naming the field and why; it never falls back to the CPU. `auto` takes the device
+//! only where a hardware GPU is present and the scene is one it runs, and says why otherwise.
+
+use crate::build::Built;
+use crate::scene::BackendKind;
+use crate::validate::SceneError;
+use sph_core::{Compute, Cpu};
+
+/// The backend for `built`, and for `auto`, a note of what was chosen and why.
+pub fn compute(built: &Built) -> Result<(Box<dyn Compute>, Option<String>), SceneError> {
+    let (model, p) = (&built.model, &built.state.particles);
+    let refuse = |allowed: String| SceneError::Range {
+        field: "physics.backend".into(),
+        value: "\"gpu\"".into(),
+        allowed,
+    };
+    match built.scene.physics.backend {
+        BackendKind::Cpu => Ok((Box::new(Cpu::new(model)), None)),
+        BackendKind::Gpu => {
+            let dev = gpu::Device::open(None)
+                .map_err(|e| refuse(format!("\"cpu\" on this machine: {e}")))?;
+            let g = gpu::Gpu::new(dev, model, p).map_err(|e| match e {
+                gpu::GpuError::Unsupported(f) => refuse(format!(
+                    "\"cpu\" for this scene: the GPU backend does not run {f} yet"
+                )),
+                e => refuse(format!("\"cpu\" on this machine: {e}")),
+            })?;
+            Ok((Box::new(g), None))
+        }
+        BackendKind::Auto => {
+            let cpu = |why: String| -> Result<(Box<dyn Compute>, Option<String>), SceneError> {
+                Ok((
+                    Box::new(Cpu::new(model)),
+                    Some(format!("auto chose the CPU: {why}")),
+                ))
+            };
+            if let Some(f) = gpu::unsupported(model, p) {
+                return cpu(format!("the GPU backend does not run {f} yet"));
+            }
+            let dev = match gpu::Device::open(None) {
+                Ok(d) => d,
+                Err(e) => return cpu(e.to_string()),
+            };
+            if !dev.is_hardware() {
+                return cpu(format!(
+                    "the only adapter, {}, emulates a GPU on the CPU (slower than the CPU backend)",
+                    dev.describe()
+                ));
+            }
+            let g = gpu::Gpu::new(dev, model, p).map_err(|e| refuse(e.to_string()))?;
+            Ok((Box::new(g), Some("auto chose the GPU".into())))
+        }
+    }
+}
