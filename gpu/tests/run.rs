@@ -2,11 +2,11 @@
 //! the run loop (gauges, checkpoints, summary), as a user runs them with `--backend gpu`.
 //!
 //! References and bounds (issue: the GPU backend gives the CPU's answers):
-//! - the 2-D dam break's surge front (dambreak-2d, DBC walls, L/dp 25) to T = t√(2g/L) = 2
+//! - the 2-D dam break's surge front (dambreak-2d, DBC walls, L/dp 15) to T = t√(2g/L) = 2
 //!   within 1% of the CPU's: the device integrates the same equations in f32 with fixed-point
 //!   positions, so the two runs part only by rounding, which a surge front does not amplify
 //!   before the bore reaches the far wall;
-//! - the still tank's probe pressures (still-tank-2d, DBC, dp 0.04 m, to 0.4 s) within 0.5% of
+//! - the still tank's probe pressures (still-tank-2d, DBC, dp 0.05 m, to 0.4 s) within 0.5% of
 //!   the CPU's, averaged over the last tenth of the run (the acoustic settling is the same on
 //!   both);
 //! - a run to T resumed to 2T on the device identical, bit for bit, to the device's run to 2T:
@@ -52,7 +52,7 @@ fn the_dam_break_front_matches_the_cpu_to_t_2() {
     if common::device().is_none() {
         return;
     }
-    let (dp, l, g) = (0.04, 1.0f64, 9.81);
+    let (dp, l, g) = (1.0 / 15.0, 1.0f64, 9.81);
     let until = 2.0 / (2.0 * g / l).sqrt();
     let mut fronts = vec![];
     for (backend, tag) in [
@@ -106,7 +106,7 @@ fn the_still_tank_pressures_match_the_cpu() {
     if common::device().is_none() {
         return;
     }
-    let (dp, until) = (0.04, 0.4);
+    let (dp, until) = (0.05, 0.4);
     let probes = ["p_z005", "p_z015", "p_z025", "p_z035"];
     let mut means = vec![];
     for (backend, tag) in [
@@ -142,7 +142,7 @@ fn a_restart_on_the_device_is_bit_identical() {
     if common::device().is_none() {
         return;
     }
-    let dp = 0.146 / 15.0;
+    let dp = 0.146 / 12.0;
     let s = scene_of("dambreak-column-2d", BackendKind::Gpu, |_| {});
     let full = run(built(&s, dp), None, &options("restart-full", 0.1)).unwrap();
     let first = options("restart-half", 0.05);

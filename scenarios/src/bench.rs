@@ -31,17 +31,19 @@ impl BenchResult {
     }
 }
 
-/// `steps` steps of the built-in `case` after `warmup`, on `backend`.
+/// `steps` steps of the built-in `case` after `warmup`, on `backend`, at the case's spacing or
+/// re-resolved at `dp`.
 pub fn bench(
     case: &str,
     warmup: u64,
     steps: u64,
     backend: crate::scene::BackendKind,
+    dp: Option<f64>,
 ) -> Result<BenchResult, String> {
     let text = crate::builtin::get(case).ok_or_else(|| format!("no built-in bench case {case}"))?;
     let mut scene = crate::validate::parse(text).map_err(|e| e.to_string())?;
     scene.physics.backend = backend;
-    let mut b = build(&scene, None).map_err(|e| e.to_string())?;
+    let mut b = build(&scene, dp).map_err(|e| e.to_string())?;
     let mut sim = Simulation::of(&mut b).map_err(|e| e.to_string())?;
     for _ in 0..warmup {
         sim.step().map_err(|e| e.to_string())?;

@@ -155,6 +155,10 @@ pub struct BenchArgs {
     /// Which backend computes the step (default: cpu).
     #[arg(long, value_enum, default_value = "cpu")]
     pub backend: Backend,
+    /// Re-resolve the case at this particle spacing (m), e.g. to bench a GPU at millions of
+    /// particles.
+    #[arg(long, value_parser = spacing)]
+    pub dp: Option<f64>,
 }
 
 #[derive(Args)]

@@ -112,7 +112,7 @@ pub fn bench(a: BenchArgs) -> ExitCode {
     let steps = a
         .steps
         .unwrap_or(if case == "bench-3d" { 100 } else { 400 });
-    match bench::bench(case, a.warmup, steps, a.backend.kind()) {
+    match bench::bench(case, a.warmup, steps, a.backend.kind(), a.dp) {
         Ok(r) => {
             r.print();
             ExitCode::SUCCESS
