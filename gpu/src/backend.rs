@@ -10,6 +10,7 @@ use crate::device::Device;
 use crate::integrate::Integrate;
 use crate::interact::{Interact, DERIV_WORDS};
 use crate::kernel::{encoder, submit};
+use crate::mdbc::{Mdbc, MdbcBuffers};
 use crate::pack::Pack;
 use crate::reduce::Reduce;
 use crate::sort::Sort;
@@ -32,6 +33,11 @@ pub struct Gpu {
     integrate: Integrate,
     reduce: Reduce,
     damp: Damp,
+    mdbc: Mdbc,
+    /// Each wall particle's mirror vector, by id (mDBC).
+    ghost: wgpu::Buffer,
+    /// The wall velocity the fluid's viscous term sees (no-slip mDBC), by slot.
+    visc: wgpu::Buffer,
     /// Particles on the device, and how many its buffers hold.
     n: u32,
     capacity: usize,
@@ -48,20 +54,17 @@ pub struct Gpu {
     bodies: BodyParticles,
 }
 
-/// What the device backend does not run yet, in the words of the scene file, or None.
+/// The first feature of the scene the device backend does not run yet, or None.
 pub fn unsupported(model: &Model, p: &Particles) -> Option<String> {
-    if let WallTreatment::Mdbc { .. } = model.walls {
-        return Some("physics.walls = \"mdbc\" (the device runs DBC walls so far)".into());
-    }
     if p.kind.contains(&Kind::Body) {
-        return Some("bodies (the device runs fluid and fixed walls so far)".into());
+        return Some("bodies".into());
     }
     if p.kind.contains(&Kind::Buffer) {
-        return Some("inlet / outlet (open boundaries do not run on the device yet)".into());
+        return Some("open boundaries (inlet, outlet)".into());
     }
     if model.damping.len() > MAX_ZONES {
         return Some(format!(
-            "damping: {} zones (the device takes at most {MAX_ZONES})",
+            "more than {MAX_ZONES} damping zones (the scene has {})",
             model.damping.len()
         ));
     }
@@ -78,7 +81,15 @@ impl Gpu {
         let grid = Grid::new(model);
         let sort = Sort::new(&dev, &grid);
         let tiny = |label| buffer::storage::<u32>(&dev, label, 1);
+        let ghost: Vec<[f32; 4]> = model
+            .ghost
+            .iter()
+            .map(|g| [g[0], g[1], g[2], 0.0])
+            .collect();
         Ok(Gpu {
+            mdbc: Mdbc::new(&dev),
+            ghost: buffer::upload(&dev, "ghost", &ghost),
+            visc: tiny("wall viscous velocity"),
             pack: Pack::new(&dev),
             interact: Interact::new(&dev),
             integrate: Integrate::new(&dev),
@@ -112,6 +123,7 @@ impl Gpu {
         self.rec0 = buffer::storage::<[u32; 4]>(dev, "records at n", n * RECORD_LEN);
         self.packed = buffer::storage::<u8>(dev, "packed", n * PACKED_BYTES);
         self.deriv = buffer::storage::<f32>(dev, "deriv", n * DERIV_WORDS);
+        self.visc = buffer::storage::<[f32; 4]>(dev, "wall viscous velocity", n);
         self.capacity = n;
     }
 
@@ -191,7 +203,7 @@ impl Compute for Gpu {
     fn forces(
         &mut self,
         model: &Model,
-        _stage: Stage,
+        stage: Stage,
         _ghosts: &[[f32; 3]],
         _p: &mut Particles,
     ) -> Forces {
@@ -199,6 +211,26 @@ impl Compute for Gpu {
         let mut enc = encoder(dev, "forces");
         self.pack
             .record(dev, &mut enc, model, self.n, &self.rec, &self.packed);
+        let mut wall_visc = false;
+        if let WallTreatment::Mdbc { no_slip, corrector } = model.walls {
+            wall_visc = no_slip;
+            if stage == Stage::Predictor || corrector {
+                // The walls' densities from the fluid's records, then the walls' records
+                // again with them.
+                let bufs = MdbcBuffers {
+                    rec: &self.rec,
+                    packed: &self.packed,
+                    start: &self.sort.start,
+                    ghost: &self.ghost,
+                    visc: &self.visc,
+                };
+                let n = self.n;
+                self.mdbc
+                    .record(dev, &mut enc, model, &self.grid, n, no_slip, bufs);
+                self.pack
+                    .record(dev, &mut enc, model, n, &self.rec, &self.packed);
+            }
+        }
         self.interact.record(
             dev,
             &mut enc,
@@ -209,6 +241,7 @@ impl Compute for Gpu {
             &self.sort.start,
             &self.sort.cell_of,
             &self.deriv,
+            (&self.visc, wall_visc),
         );
         self.reduce
             .record_forces(dev, &mut enc, self.n, &self.deriv, &self.rec);
@@ -321,7 +354,7 @@ impl Compute for Gpu {
     }
 
     fn bytes_per_particle(&self, n: usize) -> f64 {
-        let per = 2 * RECORD_LEN * 16 + PACKED_BYTES + DERIV_WORDS * 4 + 3 * 4;
+        let per = 2 * RECORD_LEN * 16 + PACKED_BYTES + DERIV_WORDS * 4 + 3 * 4 + 16;
         let cells = (self.grid.n_cells() + 1) * 2 * 4;
         per as f64 + cells as f64 / n.max(1) as f64
     }

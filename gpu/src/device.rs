@@ -63,6 +63,15 @@ impl Device {
         let has = adapter.limits();
         limits.max_storage_buffer_binding_size = has.max_storage_buffer_binding_size;
         limits.max_buffer_size = has.max_buffer_size;
+        // The pair sums and mDBC's refresh bind five storage buffers (GLES guarantees four).
+        limits.max_storage_buffers_per_shader_stage = has.max_storage_buffers_per_shader_stage;
+        if has.max_storage_buffers_per_shader_stage < 5 {
+            return Err(GpuError::Device(format!(
+                "{}: {} storage buffers per shader stage; the backend needs 5",
+                describe(&info),
+                has.max_storage_buffers_per_shader_stage
+            )));
+        }
         let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
             label: Some("spindrift"),
             required_limits: limits,

@@ -9,6 +9,8 @@ use sph_core::{Grid, Model};
 /// count (u32 bits), the interface power (bodies), and one spare.
 pub const DERIV_WORDS: usize = 8;
 
+const SOURCE: &str = concat!(include_str!("search.wgsl"), include_str!("interact.wgsl"));
+
 pub struct Interact {
     kernel: Kernel,
 }
@@ -16,13 +18,14 @@ pub struct Interact {
 impl Interact {
     pub fn new(dev: &Device) -> Self {
         Interact {
-            kernel: Kernel::new(dev, "interact", include_str!("interact.wgsl"), "main", 64),
+            kernel: Kernel::new(dev, "interact", SOURCE, "main", 64),
         }
     }
 
     /// Records the derivatives of the `n` sorted particles of `packed` (11 words each) into
     /// `deriv` ([`DERIV_WORDS`] each), from the cell ranges `start` and each particle's
-    /// `cell_of`.
+    /// `cell_of`; where `wall_visc`, a wall neighbour shows the viscous term the velocity in
+    /// `visc` (no-slip mDBC).
     #[allow(clippy::too_many_arguments)]
     pub fn record(
         &self,
@@ -35,6 +38,7 @@ impl Interact {
         start: &wgpu::Buffer,
         cell_of: &wgpu::Buffer,
         deriv: &wgpu::Buffer,
+        (visc, wall_visc): (&wgpu::Buffer, bool),
     ) {
         let c = PairConsts::new(model);
         let f = |v: f32| v.to_bits();
@@ -66,8 +70,9 @@ impl Interact {
             f(c.gravity[2]),
             f(model.rho0() as f32),
             c.dbc as u32,
+            wall_visc as u32,
         ];
         self.kernel
-            .record(dev, enc, n, &words, &[packed, start, cell_of, deriv]);
+            .record(dev, enc, n, &words, &[packed, start, cell_of, deriv, visc]);
     }
 }

@@ -34,6 +34,8 @@ struct Params {
     gz: f32,
     rho0: f32,
     dbc: u32,
+    // 1: a wall neighbour shows the fluid's viscous term the velocity in `visc` (no-slip mDBC).
+    wall_visc: u32,
 }
 
 @group(0) @binding(0) var<uniform> prm: Params;
@@ -43,8 +45,8 @@ struct Params {
 @group(0) @binding(3) var<storage, read> cell_of: array<u32>;
 // 8 words per particle: ace x, y, z, drho, visc, pairs (bits), exchange, 0.
 @group(0) @binding(4) var<storage, read_write> deriv: array<f32>;
-
-const REACH: i32 = 2;
+// The wall velocity the viscous term sees (no-slip mDBC), by slot.
+@group(0) @binding(5) var<storage, read> visc: array<vec4<f32>>;
 
 struct Acc {
     ace: vec3<f32>,
@@ -133,9 +135,16 @@ fn range_sum(a: u32, lo: u32, hi: u32, s: vec3<f32>, acc_in: Acc) -> Acc {
             }
             acc.drho_d += volb * drho * f * r2 * inv_r2e;
         }
-        let mu = prm.h * vr * inv_r2e;
+        // Viscosity sees a no-slip wall's mirrored velocity; continuity its own.
+        var vv = v;
+        var vrv = vr;
+        if !fluid_b && prm.wall_visc == 1u {
+            vv = va - visc[b].xyz;
+            vrv = vv.x * r.x + vv.y * r.y + vv.z * r.z;
+        }
+        let mu = prm.h * vrv * inv_r2e;
         var pi = 0.0;
-        if vr < 0.0 {
+        if vrv < 0.0 {
             pi = -prm.visc_alpha_c * mu * 2.0 / (rhoa + rhob);
         }
         acc.visc = max(acc.visc, abs(mu));
@@ -144,26 +153,10 @@ fn range_sum(a: u32, lo: u32, hi: u32, s: vec3<f32>, acc_in: Acc) -> Acc {
         acc.ace += scal * r;
         if prm.four_nu != 0.0 {
             let lam = prm.mass * prm.four_nu * f * r2 * inv_r2e / (rhoa + rhob);
-            acc.ace += lam * v;
+            acc.ace += lam * vv;
         }
     }
     return acc;
-}
-
-fn index(x: i32, y: i32, z: i32) -> u32 {
-    return u32(x + i32(prm.nx) * (y + i32(prm.ny) * z));
-}
-
-fn row_sum(a: u32, wall: bool, x0: i32, x1: i32, y: i32, z: i32, s: vec3<f32>, acc: Acc) -> Acc {
-    let lo = start[index(x0, y, z)];
-    let hi = start[index(x1, y, z) + 1u];
-    if hi <= lo {
-        return acc;
-    }
-    if wall {
-        return wall_range_sum(a, lo, hi, s, acc);
-    }
-    return range_sum(a, lo, hi, s, acc);
 }
 
 @compute @workgroup_size(64)
@@ -182,53 +175,22 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>) {
     if kind == 2u || (wall && prm.dbc == 0u) {
         return;
     }
-    let nx = i32(prm.nx);
-    let ny = i32(prm.ny);
-    let nz = i32(prm.nz);
     let c = cell_of[a];
-    let cx = i32(c % prm.nx);
-    let cy = i32((c / prm.nx) % prm.ny);
-    let cz = i32(c / (prm.nx * prm.ny));
+    let cell = vec3<i32>(
+        i32(c % prm.nx),
+        i32((c / prm.nx) % prm.ny),
+        i32(c / (prm.nx * prm.ny)),
+    );
     var acc = Acc(vec3<f32>(0.0), 0.0, 0.0, 0.0, 0u);
-    let z0 = max(cz - REACH, 0);
-    let z1 = min(cz + REACH, nz - 1);
-    var dy0 = -REACH;
-    var dy1 = REACH;
-    if ny == 1 {
-        dy0 = 0;
-        dy1 = 0;
-    }
-    for (var z = z0; z <= z1; z++) {
-        for (var dy = dy0; dy <= dy1; dy++) {
-            var y = cy + dy;
-            var shift = vec3<f32>(0.0);
-            if y < 0 || y >= ny {
-                if prm.periodic_y == 0u {
-                    continue;
-                }
-                if y < 0 {
-                    y += ny;
-                    shift.y = -prm.extent_y;
-                } else {
-                    y -= ny;
-                    shift.y = prm.extent_y;
-                }
-            }
-            let x0 = cx - REACH;
-            let x1 = cx + REACH;
-            if prm.periodic_x == 1u {
-                var left = shift;
-                left.x = -prm.extent_x;
-                var right = shift;
-                right.x = prm.extent_x;
-                if x0 < 0 {
-                    acc = row_sum(a, wall, x0 + nx, nx - 1, y, z, left, acc);
-                }
-                if x1 >= nx {
-                    acc = row_sum(a, wall, 0, x1 - nx, y, z, right, acc);
-                }
-            }
-            acc = row_sum(a, wall, max(x0, 0), min(x1, nx - 1), y, z, shift, acc);
+    for (var k = 0u; k < SEARCH_ROWS; k++) {
+        let r = search_row(cell, k);
+        if r.hi <= r.lo {
+            continue;
+        }
+        if wall {
+            acc = wall_range_sum(a, r.lo, r.hi, r.shift, acc);
+        } else {
+            acc = range_sum(a, r.lo, r.hi, r.shift, acc);
         }
     }
     let rhoa = pk[11u * a + 3u];

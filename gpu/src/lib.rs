@@ -21,6 +21,7 @@ mod fx_check;
 pub mod integrate;
 pub mod interact;
 mod kernel;
+pub mod mdbc;
 pub mod pack;
 pub mod reduce;
 pub mod scan;

@@ -69,8 +69,10 @@ fn compare(dev: &Device, name: &str, dp: f64) {
         .device
         .create_command_encoder(&wgpu::CommandEncoderDescriptor { label: None });
     let k = Interact::new(dev);
+    let no_visc = buffer::storage::<[f32; 4]>(dev, "visc", 1);
+    let visc = (&no_visc, false);
     k.record(
-        dev, &mut enc, model, &grid, n as u32, &pk, &start, &cell_of, &out,
+        dev, &mut enc, model, &grid, n as u32, &pk, &start, &cell_of, &out, visc,
     );
     dev.queue.submit([enc.finish()]);
     let got: Vec<f32> = buffer::read_back(dev, &out, n * DERIV_WORDS).unwrap();

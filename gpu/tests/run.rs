@@ -2,18 +2,19 @@
 //! the run loop (gauges, checkpoints, summary), as a user runs them with `--backend gpu`.
 //!
 //! References and bounds (issue: the GPU backend gives the CPU's answers):
-//! - the 2-D dam break's surge front (dambreak-2d, DBC walls, L/dp 15) to T = t√(2g/L) = 2
+//! - the 2-D dam break's surge front (dambreak-2d, mDBC walls, L/dp 15) to T = t√(2g/L) = 2
 //!   within 1% of the CPU's: the device integrates the same equations in f32 with fixed-point
 //!   positions, so the two runs part only by rounding, which a surge front does not amplify
 //!   before the bore reaches the far wall;
-//! - the still tank's probe pressures (still-tank-2d, DBC, dp 0.05 m, to 0.4 s) within 0.5% of
+//! - the still tank's probe pressures (still-tank-2d, mDBC, dp 0.05 m, to 0.4 s) within 0.5% of
 //!   the CPU's, averaged over the last tenth of the run (the acoustic settling is the same on
 //!   both);
-//! - a run to T resumed to 2T on the device identical, bit for bit, to the device's run to 2T:
+//! - a run to T resumed to 2T on the device (DBC walls) identical, bit for bit, to the device's
+//!   run to 2T:
 //!   the sort, the pair sums and every reduction are deterministic on the device, and a
 //!   fixed-point position is exactly an f64, so the checkpoint holds the device state exactly;
-//! - a scene the device does not run yet (mDBC walls) refused naming `physics.backend` and the
-//!   feature, never run on the CPU.
+//! - a scene the device does not run yet (a floating body) refused naming `physics.backend`
+//!   and the feature, writing nothing, never run on the CPU.
 
 mod common;
 
@@ -23,7 +24,6 @@ use scenarios::scene::{BackendKind, Scene, WallKind};
 
 fn scene_of(name: &str, backend: BackendKind, edit: impl Fn(&mut Scene)) -> Scene {
     let mut s = scenarios::validate::parse(scenarios::builtin::get(name).unwrap()).unwrap();
-    s.physics.walls = WallKind::Dbc;
     s.physics.backend = backend;
     edit(&mut s);
     s
@@ -59,15 +59,7 @@ fn the_dam_break_front_matches_the_cpu_to_t_2() {
         (BackendKind::Cpu, "front-cpu"),
         (BackendKind::Gpu, "front-gpu"),
     ] {
-        // With DBC at this resolution the bed row sticks (DBC's wall friction), and the
-        // water runs over it: the front is read over the lowest 0.2 m instead of 0.06 m.
-        let s = scene_of("dambreak-2d", backend, |s| {
-            for g in s.gauges.iter_mut() {
-                if let scenarios::scene::Gauge::Front { z_max, .. } = g {
-                    *z_max = 0.2;
-                }
-            }
-        });
+        let s = scene_of("dambreak-2d", backend, |_| {});
         let r = run(built(&s, dp), None, &options(tag, until)).unwrap();
         assert!(r.instability.is_none(), "{tag}: {:?}", r.instability);
         println!("{tag}: {} steps on {}", r.summary.steps, r.summary.backend);
@@ -137,13 +129,59 @@ fn the_still_tank_pressures_match_the_cpu() {
     }
 }
 
+/// A 3-D tank periodic in y (mDBC bed and end walls, a damping zone over its far third, dp
+/// 0.1 m: 4h = 0.83 m sets the 1 m period): the pressures at three depths and the surface
+/// within 0.5% of the CPU's after 0.15 s.
+#[test]
+fn a_3d_periodic_damped_tank_matches_the_cpu() {
+    if common::device().is_none() {
+        return;
+    }
+    let text = r#"{"format": 1, "name": "tank-3d-periodic", "dim": 3, "dp": 0.1, "end_time": 0.15,
+        "domain": {"min": [-0.3, 0.0, -0.3], "max": [1.3, 1.0, 0.8], "periodic_y": true},
+        "physics": {"coefh": 1.2, "alpha": 0.02},
+        "fluid": [{"box": {"min": [0, 0, 0], "max": [1.0, 1.0, 0.4]}}],
+        "walls": [{"tank": {"min": [0, 0, 0], "max": [1.0, 1.0, 0.7], "layers": 4}}],
+        "damping": [{"x0": 0.6, "x1": 1.0, "beta": 10}],
+        "gauges": [
+            {"pressure": {"name": "p_z005", "at": [0.3, 0.5, 0.05]}},
+            {"pressure": {"name": "p_z020", "at": [0.3, 0.5, 0.2]}},
+            {"pressure": {"name": "p_z030", "at": [0.3, 0.5, 0.3]}},
+            {"elevation": {"name": "eta", "x": 0.3, "y": 0.5, "z_min": 0.0, "z_max": 0.7}}],
+        "output": {"vtk_interval": 0.0, "gauge_interval": 0.01, "checkpoint_interval": 0.0}}"#;
+    let mut last = vec![];
+    for (backend, tag) in [
+        (BackendKind::Cpu, "tank3-cpu"),
+        (BackendKind::Gpu, "tank3-gpu"),
+    ] {
+        let mut s = scenarios::validate::parse(text).unwrap();
+        s.physics.backend = backend;
+        let r = run(build(&s, None).unwrap(), None, &options(tag, 0.15)).unwrap();
+        assert!(r.instability.is_none(), "{tag}: {:?}", r.instability);
+        let names = ["p_z005", "p_z020", "p_z030", "eta"];
+        last.push(names.map(|g| gauge(&r, g).last().unwrap().1[0]));
+        println!(
+            "{tag}: {} particles, {} steps",
+            r.summary.particles_final, r.summary.steps
+        );
+    }
+    for (k, name) in ["p_z005", "p_z020", "p_z030", "eta"].iter().enumerate() {
+        let (c, d) = (last[0][k], last[1][k]);
+        let e = (d - c).abs() / c.abs();
+        println!("{name}: {c:.4} (CPU), {d:.4} (device), {e:.2e}");
+        assert!(e <= 0.005, "{name}: {d} on the device, {c} on the CPU");
+    }
+}
+
 #[test]
 fn a_restart_on_the_device_is_bit_identical() {
     if common::device().is_none() {
         return;
     }
     let dp = 0.146 / 12.0;
-    let s = scene_of("dambreak-column-2d", BackendKind::Gpu, |_| {});
+    let s = scene_of("dambreak-column-2d", BackendKind::Gpu, |s| {
+        s.physics.walls = WallKind::Dbc;
+    });
     let full = run(built(&s, dp), None, &options("restart-full", 0.1)).unwrap();
     let first = options("restart-half", 0.05);
     let half = run(built(&s, dp), None, &first).unwrap();
@@ -179,16 +217,16 @@ fn a_scene_the_device_does_not_run_is_refused() {
     if common::device().is_none() {
         return;
     }
-    let s = scene_of("dambreak-2d", BackendKind::Gpu, |s| {
-        s.physics.walls = WallKind::Mdbc;
-    });
-    let err = run(built(&s, 0.1), None, &options("refused", 0.01))
+    let s = scene_of("floating-box-2d", BackendKind::Gpu, |_| {});
+    let out = options("refused", 0.01);
+    let err = run(built(&s, 0.05), None, &out)
         .err()
         .expect("refused")
         .to_string();
     assert!(
-        err.contains("`physics.backend`") && err.contains("mdbc"),
+        err.contains("`physics.backend`") && err.contains("bodies"),
         "{err}"
     );
+    assert!(!out.out.exists(), "nothing written");
     println!("{err}");
 }
