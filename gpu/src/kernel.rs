@@ -5,13 +5,25 @@
 //! the caller gives the words after them.
 
 use crate::device::Device;
+use std::collections::HashMap;
+use std::sync::Mutex;
 use wgpu::util::DeviceExt;
+
+/// Bind groups kept per kernel before the cache is emptied (a step's dispatches number a few
+/// dozen; the words of a dispatch that depends on dt change every step).
+const CACHED: usize = 256;
+
+type Key = (Vec<u32>, Vec<wgpu::Buffer>);
 
 pub struct Kernel {
     pipeline: wgpu::ComputePipeline,
     /// Threads per workgroup, as the entry point declares.
     group: u32,
     label: &'static str,
+    /// Bind groups (each with its parameter buffer) by the words and buffers they were made
+    /// for: a step repeats its dispatches with the same arguments, so after the first step
+    /// most dispatches allocate nothing.
+    cache: Mutex<HashMap<Key, wgpu::BindGroup>>,
 }
 
 impl Kernel {
@@ -36,6 +48,7 @@ impl Kernel {
             pipeline,
             group,
             label,
+            cache: Mutex::new(HashMap::new()),
         }
     }
 
@@ -55,11 +68,30 @@ impl Kernel {
         let mut prm = vec![n, gx * self.group];
         prm.extend_from_slice(words);
         prm.resize(prm.len().next_multiple_of(4), 0);
+        let key = (prm, buffers.iter().map(|&b| b.clone()).collect::<Vec<_>>());
+        let mut cache = self.cache.lock().unwrap_or_else(|e| e.into_inner());
+        if cache.len() >= CACHED && !cache.contains_key(&key) {
+            cache.clear();
+        }
+        let bind = cache
+            .entry(key)
+            .or_insert_with_key(|(prm, _)| self.bind_group(dev, prm, buffers));
+        let mut pass = enc.begin_compute_pass(&wgpu::ComputePassDescriptor {
+            label: Some(self.label),
+            timestamp_writes: None,
+        });
+        pass.set_pipeline(&self.pipeline);
+        pass.set_bind_group(0, &*bind, &[]);
+        pass.dispatch_workgroups(gx, gy, 1);
+    }
+
+    /// A bind group of a new parameter buffer holding `prm` and the `buffers`.
+    fn bind_group(&self, dev: &Device, prm: &[u32], buffers: &[&wgpu::Buffer]) -> wgpu::BindGroup {
         let uniform = dev
             .device
             .create_buffer_init(&wgpu::util::BufferInitDescriptor {
                 label: Some(self.label),
-                contents: bytemuck::cast_slice(&prm),
+                contents: bytemuck::cast_slice(prm),
                 usage: wgpu::BufferUsages::UNIFORM,
             });
         let mut entries = vec![wgpu::BindGroupEntry {
@@ -75,18 +107,11 @@ impl Kernel {
                     resource: b.as_entire_binding(),
                 }),
         );
-        let bind = dev.device.create_bind_group(&wgpu::BindGroupDescriptor {
+        dev.device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some(self.label),
             layout: &self.pipeline.get_bind_group_layout(0),
             entries: &entries,
-        });
-        let mut pass = enc.begin_compute_pass(&wgpu::ComputePassDescriptor {
-            label: Some(self.label),
-            timestamp_writes: None,
-        });
-        pass.set_pipeline(&self.pipeline);
-        pass.set_bind_group(0, &bind, &[]);
-        pass.dispatch_workgroups(gx, gy, 1);
+        })
     }
 }
 

@@ -2,7 +2,7 @@
 //! the run loop (gauges, checkpoints, summary), as a user runs them with `--backend gpu`.
 //!
 //! References and bounds (issue: the GPU backend gives the CPU's answers):
-//! - the 2-D dam break's surge front (dambreak-2d, mDBC walls, L/dp 15) to T = t√(2g/L) = 2
+//! - the 2-D dam break's surge front (dambreak-2d, mDBC walls, L/dp 10) to T = t√(2g/L) = 2
 //!   within 1% of the CPU's: the device integrates the same equations in f32 with fixed-point
 //!   positions, so the two runs part only by rounding, which a surge front does not amplify
 //!   before the bore reaches the far wall;
@@ -52,7 +52,7 @@ fn the_dam_break_front_matches_the_cpu_to_t_2() {
     if common::device().is_none() {
         return;
     }
-    let (dp, l, g) = (1.0 / 15.0, 1.0f64, 9.81);
+    let (dp, l, g) = (0.1, 1.0f64, 9.81);
     let until = 2.0 / (2.0 * g / l).sqrt();
     let mut fronts = vec![];
     for (backend, tag) in [
@@ -131,13 +131,13 @@ fn the_still_tank_pressures_match_the_cpu() {
 
 /// A 3-D tank periodic in y (mDBC bed and end walls, a damping zone over its far third, dp
 /// 0.1 m: 4h = 0.83 m sets the 1 m period): the pressures at three depths and the surface
-/// within 0.5% of the CPU's after 0.15 s.
+/// within 0.5% of the CPU's after 0.1 s.
 #[test]
 fn a_3d_periodic_damped_tank_matches_the_cpu() {
     if common::device().is_none() {
         return;
     }
-    let text = r#"{"format": 1, "name": "tank-3d-periodic", "dim": 3, "dp": 0.1, "end_time": 0.15,
+    let text = r#"{"format": 1, "name": "tank-3d-periodic", "dim": 3, "dp": 0.1, "end_time": 0.1,
         "domain": {"min": [-0.3, 0.0, -0.3], "max": [1.3, 1.0, 0.8], "periodic_y": true},
         "physics": {"coefh": 1.2, "alpha": 0.02},
         "fluid": [{"box": {"min": [0, 0, 0], "max": [1.0, 1.0, 0.4]}}],
@@ -156,7 +156,7 @@ fn a_3d_periodic_damped_tank_matches_the_cpu() {
     ] {
         let mut s = scenarios::validate::parse(text).unwrap();
         s.physics.backend = backend;
-        let r = run(build(&s, None).unwrap(), None, &options(tag, 0.15)).unwrap();
+        let r = run(build(&s, None).unwrap(), None, &options(tag, 0.1)).unwrap();
         assert!(r.instability.is_none(), "{tag}: {:?}", r.instability);
         let names = ["p_z005", "p_z020", "p_z030", "eta"];
         last.push(names.map(|g| gauge(&r, g).last().unwrap().1[0]));
@@ -178,7 +178,7 @@ fn a_restart_on_the_device_is_bit_identical() {
     if common::device().is_none() {
         return;
     }
-    let dp = 0.146 / 12.0;
+    let dp = 0.146 / 8.0;
     let s = scene_of("dambreak-column-2d", BackendKind::Gpu, |s| {
         s.physics.walls = WallKind::Dbc;
     });

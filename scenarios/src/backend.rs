@@ -54,3 +54,38 @@ pub fn compute(built: &Built) -> Result<(Box<dyn Compute>, Option<String>), Scen
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn built(backend: BackendKind, scene: &str, dp: f64) -> Built {
+        let mut s = crate::builtin::resolve(scene).unwrap();
+        s.physics.backend = backend;
+        crate::build::build(&s, Some(dp)).unwrap()
+    }
+
+    /// `auto` says what it chose and why: the CPU where there is no hardware GPU (here or in
+    /// CI, lavapipe at most) or the scene has a feature the device does not run, else the GPU.
+    #[test]
+    fn auto_names_its_choice() {
+        let (c, note) = compute(&built(BackendKind::Auto, "dambreak-2d", 0.1)).unwrap();
+        let note = note.expect("auto leaves a note");
+        if note.starts_with("auto chose the CPU") {
+            assert!(c.describe().starts_with("cpu"), "{}", c.describe());
+        } else {
+            assert!(c.describe().starts_with("gpu"), "{note}: {}", c.describe());
+        }
+        let (c, note) = compute(&built(BackendKind::Auto, "floating-box-2d", 0.02)).unwrap();
+        assert!(c.describe().starts_with("cpu"));
+        let note = note.unwrap();
+        assert!(note.contains("does not run bodies"), "{note}");
+    }
+
+    /// `cpu` is the CPU backend, with no note.
+    #[test]
+    fn cpu_is_the_cpu() {
+        let (c, note) = compute(&built(BackendKind::Cpu, "dambreak-2d", 0.1)).unwrap();
+        assert!(c.describe().starts_with("cpu") && note.is_none());
+    }
+}

@@ -90,8 +90,11 @@ pub fn run_fast(name: &str) {
         .num_threads(1)
         .build()
         .expect("a thread pool");
+    let t0 = std::time::Instant::now();
     let r = pool.install(|| (case.run)(Tier::Fast));
     print!("{}", r.markdown());
+    // Where the fast tier's ten minutes go (one thread per case, two cases at a time).
+    println!("case {name}: {:.1} s", t0.elapsed().as_secs_f64());
     // Kept where the suite keeps its reports, so that `validate --report-only` and the docs'
     // table show the last fast run beside the last full one.
     let out = crate::suite::default_out();
