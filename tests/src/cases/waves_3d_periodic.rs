@@ -16,9 +16,10 @@
 //!
 //! Full tier: dp = 0.0556 m (9 layers across the period; the 3-D run about 2 hours on two
 //! cores), 12 s, all four flumes; bound 3% at x = L (measured −0.9%; the reference's own
-//! scatter between realisations is ±1.2–1.3%). Fast tier: dp = 0.1 m in a flume 1 m wide (4h = 0.83 m
-//! there) and damped from 0.75 m, CFL 0.4, 6 s, the 3-D flume and its like-for-like 2-D reference
-//! only; bound 3% at x = 0.5 m (`FAST` says why not further).
+//! scatter between realisations is ±1.2–1.3%). Fast tier: dp = 0.1 m in a flume 1 m wide (4h =
+//! 0.83 m there) and damped from 0.75 m, CFL 0.4, 5 s (6 s gave the same +0.02%), the 3-D flume
+//! and its like-for-like 2-D reference only; bound 3% at x = 0.5 m (`FAST` says why not
+//! further).
 
 use super::{completed, Case};
 use crate::{builtin, run_scene_dir, Bound, CaseReport, Check, Tier};
@@ -158,7 +159,7 @@ pub const CASE: Case = Case {
     reference: "the same wave in the 2-D flume at the same h and ν",
     page: "waves.md",
     fast:
-        "dp 0.1 m, 1 m wide (10 layers), damped from 0.75 m, CFL 0.4, 6 s; H at 0.5 m within 3% of the like-for-like 2-D run (set after measurement)",
+        "dp 0.1 m, 1 m wide (10 layers), damped from 0.75 m, CFL 0.4, 5 s; H at 0.5 m within 3% of the like-for-like 2-D run (set after measurement)",
     full:
         "dp 0.0556 m (9 layers), 12 s, four flumes; H at L within 3% of the like-for-like 2-D run",
     run,
@@ -189,7 +190,7 @@ pub fn variant(k: usize, dp: f64, until: f64, size: Size) -> scenarios::scene::S
 
 fn run(tier: Tier) -> CaseReport {
     let (dp, until, size, gauge) = tier.pick(
-        (0.1, 6.0, FAST, "eta_050"),
+        (0.1, 5.0, FAST, "eta_050"),
         (0.5 / 9.0, 12.0, FULL, "eta_1L"),
     );
     let which: &[usize] = tier.pick(&[2, 3], &[0, 1, 2, 3]);
