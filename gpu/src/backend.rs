@@ -110,16 +110,13 @@ impl Gpu {
         })
     }
 
-    /// The adapter in words.
-    pub fn adapter(&self) -> String {
-        self.dev.describe()
-    }
-
     fn reserve(&mut self, n: usize) {
         if n <= self.capacity {
             return;
         }
         let dev = &self.dev;
+        // Both record buffers the same size: they swap after each sort.
+        self.rec = buffer::storage::<[u32; 4]>(dev, "records", n * RECORD_LEN);
         self.rec0 = buffer::storage::<[u32; 4]>(dev, "records at n", n * RECORD_LEN);
         self.packed = buffer::storage::<u8>(dev, "packed", n * PACKED_BYTES);
         self.deriv = buffer::storage::<f32>(dev, "deriv", n * DERIV_WORDS);
@@ -129,15 +126,11 @@ impl Gpu {
 
     fn upload(&mut self, p: &Particles) {
         self.reserve(p.len());
-        self.rec = buffer::upload(&self.dev, "records", &crate::records(p));
-        if p.len() < self.capacity {
-            // Keep the record buffers the same size: they swap after each sort.
-            let full =
-                buffer::storage::<[u32; 4]>(&self.dev, "records", self.capacity * RECORD_LEN);
-            let mut enc = encoder(&self.dev, "upload");
-            enc.copy_buffer_to_buffer(&self.rec, 0, &full, 0, (p.len() * RECORD_LEN * 16) as u64);
-            submit(&self.dev, enc);
-            self.rec = full;
+        if !p.is_empty() {
+            let rec = crate::records(p);
+            self.dev
+                .queue
+                .write_buffer(&self.rec, 0, bytemuck::cast_slice(&rec));
         }
         self.n = p.len() as u32;
         self.uploaded = true;

@@ -36,21 +36,70 @@ pub fn storage<T>(dev: &Device, label: &str, n: usize) -> wgpu::Buffer {
     })
 }
 
-/// The first `n` elements of `buf`, copied through a staging buffer (waits for the device).
+/// The first `n` elements of `buf`, copied through a staging buffer made for the read (output
+/// times and tests; waits for the device).
 pub fn read_back<T: bytemuck::Pod>(
     dev: &Device,
     buf: &wgpu::Buffer,
     n: usize,
 ) -> Result<Vec<T>, GpuError> {
-    read_range(dev, buf, 0, n)
+    let size = (n * std::mem::size_of::<T>()) as u64;
+    if size == 0 {
+        return Ok(vec![]);
+    }
+    let staging = staging(dev, size.next_multiple_of(wgpu::COPY_BUFFER_ALIGNMENT));
+    read_through(dev, buf, 0, n, &staging)
 }
 
-/// Elements `first..first + n` of `buf` (`first` times the element size a multiple of 4).
-pub fn read_range<T: bytemuck::Pod>(
+fn staging(dev: &Device, size: u64) -> wgpu::Buffer {
+    dev.device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("read back"),
+        size,
+        usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    })
+}
+
+/// A staging buffer kept for the few words a step reads back (the kept count, the time-step
+/// extremes, the guard's answer), so the step loop allocates nothing to read them.
+pub struct Words {
+    staging: wgpu::Buffer,
+}
+
+impl Words {
+    /// The most u32 words one read takes.
+    pub const MAX: usize = 8;
+
+    pub fn new(dev: &Device) -> Self {
+        Words {
+            staging: staging(dev, (Self::MAX * 4) as u64),
+        }
+    }
+
+    /// Words `first..first + n` of `buf` (n at most [`Words::MAX`]; waits for the device).
+    pub fn read(
+        &self,
+        dev: &Device,
+        buf: &wgpu::Buffer,
+        first: usize,
+        n: usize,
+    ) -> Result<Vec<u32>, GpuError> {
+        assert!(
+            n <= Self::MAX,
+            "{n} words from a staging buffer of {}",
+            Self::MAX
+        );
+        read_through(dev, buf, first, n, &self.staging)
+    }
+}
+
+/// Elements `first..first + n` of `buf` copied through `staging` (at least as large).
+fn read_through<T: bytemuck::Pod>(
     dev: &Device,
     buf: &wgpu::Buffer,
     first: usize,
     n: usize,
+    staging: &wgpu::Buffer,
 ) -> Result<Vec<T>, GpuError> {
     let size = (n * std::mem::size_of::<T>()) as u64;
     if size == 0 {
@@ -58,18 +107,12 @@ pub fn read_range<T: bytemuck::Pod>(
     }
     let offset = (first * std::mem::size_of::<T>()) as u64;
     let padded = size.next_multiple_of(wgpu::COPY_BUFFER_ALIGNMENT);
-    let staging = dev.device.create_buffer(&wgpu::BufferDescriptor {
-        label: Some("read back"),
-        size: padded,
-        usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
-        mapped_at_creation: false,
-    });
     let mut enc = dev
         .device
         .create_command_encoder(&wgpu::CommandEncoderDescriptor { label: None });
-    enc.copy_buffer_to_buffer(buf, offset, &staging, 0, padded);
+    enc.copy_buffer_to_buffer(buf, offset, staging, 0, padded);
     dev.queue.submit([enc.finish()]);
-    let slice = staging.slice(..);
+    let slice = staging.slice(..padded);
     let (tx, rx) = std::sync::mpsc::channel();
     slice.map_async(wgpu::MapMode::Read, move |r| {
         let _ = tx.send(r);

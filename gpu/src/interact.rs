@@ -42,15 +42,9 @@ impl Interact {
     ) {
         let c = PairConsts::new(model);
         let f = |v: f32| v.to_bits();
-        let words = [
-            grid.n[0] as u32,
-            grid.n[1] as u32,
-            grid.n[2] as u32,
-            grid.periodic[0] as u32,
-            grid.periodic[1] as u32,
+        let mut words = crate::search::words(grid);
+        words.extend([
             c.fourtakas as u32,
-            f(grid.extent[0] as f32),
-            f(grid.extent[1] as f32),
             f(c.h),
             f(c.grad),
             f(c.inv_h),
@@ -71,7 +65,7 @@ impl Interact {
             f(model.rho0() as f32),
             c.dbc as u32,
             wall_visc as u32,
-        ];
+        ]);
         self.kernel
             .record(dev, enc, n, &words, &[packed, start, cell_of, deriv, visc]);
     }

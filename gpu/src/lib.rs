@@ -25,11 +25,11 @@ pub mod mdbc;
 pub mod pack;
 pub mod reduce;
 pub mod scan;
+mod search;
 pub mod sort;
 
 pub use backend::{unsupported, Gpu};
 pub use device::Device;
-pub use GpuError as Error;
 
 /// What can go wrong on the device side.
 #[derive(Debug, thiserror::Error)]

@@ -45,22 +45,16 @@ impl Mdbc {
     ) {
         let f = |v: f64| (v as f32).to_bits();
         let k = &model.kernel;
-        let mut words = vec![
-            grid.n[0] as u32,
-            grid.n[1] as u32,
-            grid.n[2] as u32,
-            grid.periodic[0] as u32,
-            grid.periodic[1] as u32,
+        let mut words = crate::search::words(grid);
+        words.extend([
             no_slip as u32,
-            f(grid.extent[0]),
-            f(grid.extent[1]),
             f(1.0 / k.h),
             f(k.support2),
             f(k.alpha),
             f(k.grad_factor),
             f(model.rho0()),
             (model.dim.n() == 3) as u32,
-        ];
+        ]);
         words.extend(grid.inv_cell.iter().map(|&v| f(v)));
         words.push(0);
         let bufs = [b.rec, b.packed, b.start, b.ghost, b.visc];

@@ -15,6 +15,7 @@ pub struct Reduce {
     forces: Kernel,
     guard: Kernel,
     stats: wgpu::Buffer,
+    words: buffer::Words,
 }
 
 /// What the forces' reduction found, in the precision the CPU's reduction keeps.
@@ -47,6 +48,7 @@ impl Reduce {
             forces: Kernel::new(dev, "dt reduce", include_str!("reduce.wgsl"), "main", 64),
             guard: Kernel::new(dev, "guard", include_str!("guard.wgsl"), "main", 64),
             stats: buffer::storage::<u32>(dev, "stats", STATS),
+            words: buffer::Words::new(dev),
         }
     }
 
@@ -66,7 +68,7 @@ impl Reduce {
 
     /// The result of the last [`Reduce::record_forces`] (waits for the device).
     pub fn extremes(&self, dev: &Device) -> Result<Extremes, GpuError> {
-        let w = buffer::read_back::<u32>(dev, &self.stats, 5)?;
+        let w = self.words.read(dev, &self.stats, 0, 5)?;
         Ok(Extremes {
             ace2_max: f32::from_bits(w[0]),
             vel2_max: f32::from_bits(w[1]),
@@ -94,7 +96,7 @@ impl Reduce {
     /// The guard's answer after [`Reduce::record_guard`] was submitted: the first unstable
     /// particle's index among `n`.
     pub fn unstable(&self, dev: &Device, n: u32) -> Result<Option<u32>, GpuError> {
-        let w = buffer::read_range::<u32>(dev, &self.stats, 5, 1)?;
+        let w = self.words.read(dev, &self.stats, 5, 1)?;
         Ok((w[0] != 0).then(|| n - w[0]))
     }
 }

@@ -3,8 +3,8 @@
 // range, in the CPU's order (for each z, each y, the wrapped left piece, the wrapped right
 // piece, then the row itself), a wrapped piece with the shift its periodic images take. A
 // periodic axis narrower than the window visits a cell twice, each time with its own shift,
-// as on the CPU. Kernels that prepend this file have nx, ny, nz, periodic_x, periodic_y,
-// extent_x and extent_y in their Params and bind `start`.
+// as on the CPU. Kernels that prepend this file begin their Params with n, row, nx, ny, nz,
+// periodic_x, periodic_y, extent_x, extent_y (search.rs's words) and bind `start`.
 
 const REACH: i32 = 2;
 // (2 REACH + 1)² rows of three pieces.

@@ -41,6 +41,7 @@ pub struct Sort {
     pub perm: wgpu::Buffer,
     /// The cell of each slot (the grid's `cell_of`).
     pub cell_of: wgpu::Buffer,
+    reads: buffer::Words,
 }
 
 impl Sort {
@@ -80,6 +81,7 @@ impl Sort {
             cursor: buffer::storage::<u32>(dev, "cursor", ncell as usize + 1),
             perm: buffer::storage::<u32>(dev, "perm", 1),
             cell_of: buffer::storage::<u32>(dev, "cell of", 1),
+            reads: buffer::Words::new(dev),
         }
     }
 
@@ -118,7 +120,7 @@ impl Sort {
         self.order
             .record(dev, &mut enc, ncell, &[], &[&self.start, &self.perm]);
         submit(dev, enc);
-        let kept = buffer::read_range::<u32>(dev, &self.start, ncell as usize, 1)?;
+        let kept = self.reads.read(dev, &self.start, ncell as usize, 1)?;
         Ok(kept[0])
     }
 
