@@ -103,5 +103,8 @@ pub fn report(b: &Built, threads: usize) -> String {
     s += &format!("steps_estimate: {steps:.0} (at the first dt; impacts shorten dt)\n");
     s += &format!("memory_estimate: {:.1} MiB\n", bytes / (1024.0 * 1024.0));
     s += &format!("runtime_estimate: {secs:.0} s on {threads} threads\n");
+    for a in crate::advice::advice(&b.scene) {
+        s += &format!("advice: {a}\n");
+    }
     s
 }

@@ -8,6 +8,7 @@
 // Index loops over vector components read like the equations they implement.
 #![allow(clippy::needless_range_loop)]
 
+pub mod advice;
 pub mod backend;
 pub mod bench;
 pub mod bodies;

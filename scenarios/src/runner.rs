@@ -204,6 +204,7 @@ impl Stats {
         instability: Option<&Instability>,
     ) -> Summary {
         let (scene, model, state) = (&built.scene, sim.model(), sim.state());
+        warnings.extend(crate::advice::advice(scene));
         let thin = sim.bodies().map_or(vec![], |c| c.unwatched());
         if !thin.is_empty() && scene.coupling.energy_watch {
             warnings.push(format!(

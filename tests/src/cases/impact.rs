@@ -16,8 +16,15 @@
 //!   tier, 0.546);
 //!
 //! and beside them, as notes, the quasi-steady means of a Shepard probe dp/4 from the wall
-//! and of the transducer 45 mm lower. The digitised record is sparse (about 0.02 in T near the peak) and carries a few per
-//! cent of digitisation error.
+//! and of the transducer 45 mm lower. The digitised record is sparse (about 0.02 in T near
+//! the peak) and carries a few per cent of digitisation error.
+//!
+//! At 0.16 m the converged solutions (De Courcy et al. 2024, TrixiParticles.jl, both at
+//! H/dp 400) and this program agree with one another and not with the record, whose level
+//! they all find some 45 mm lower; so only the arrival is bounded as physics here, the other
+//! three as regression guards, and the load over the wall's height is bounded against
+//! De Courcy et al. at four heights (`impact_heights`). The full tier adds a `no_slip` run at
+//! H/dp 60, reported, for what the artificial viscosity's wall shear costs.
 
 use super::Case;
 use crate::{builtin, reference_dir, run_scene, series, Bound, CaseReport, Check, Tier};
@@ -26,15 +33,15 @@ use studies::compare::read_table;
 pub const CASE: Case = Case {
     name: "dam-break-impact",
     title: "2-D dam break on a wall: impact pressure",
-    reference: "Buchner (2002), Zhou, De Kat & Buchner (1999), measured wall pressure",
+    reference: "Buchner (2002), measured wall pressure; De Courcy et al. (2024), converged δ-SPH at four heights",
     page: "validation.md",
     fast: FAST,
     full: FULL,
     run,
 };
 
-const FAST: &str = "H/dp 30, CFL 0.4, to T = 4.25, quasi-steady over T 3.2–4.2; bounds set after measurement (regression guards)";
-const FULL: &str = "H/dp 30, 60 and 120, to T = 5.25; bounds set after measurement";
+const FAST: &str = "H/dp 30, CFL 0.4, to T = 4.25; arrival ±0.1; at 6–160 mm quasi-steady (T 3.2–4.2) within 20%, impulse 40% (set after measurement)";
+const FULL: &str = "H/dp 30, 60 and 120, to T = 5.25; arrival ±0.1; from H/dp 60, quasi-steady within 6%, impulse 15%; no_slip at H/dp 60 reported";
 
 const H: f64 = 0.6;
 /// The quasi-steady window (T) of each tier; the runs end just past it (t = 1.05 and 1.3 s).
@@ -178,11 +185,35 @@ fn run(tier: Tier) -> CaseReport {
                 "%",
             );
         }
+        super::impact_heights::check(
+            &mut c,
+            &format!("H/dp {ratio}"),
+            Some(super::impact_heights::bounds(ratio)),
+            quasi,
+            |g| normalised(&r, g, 0, Some(100.0)),
+            integral,
+        );
         c.note(
             format!("H/dp {ratio}: wall time"),
             r.summary.wall_time_s,
             "s",
         );
+    }
+    if tier == Tier::Full {
+        // The wall with the artificial viscosity's shear, for the record of what it costs.
+        let mut scene = scene.clone();
+        scene.physics.mdbc_slip = scenarios::scene::Slip::NoSlip;
+        let r = run_scene(&scene, Some(H / 60.0), Some(until), "impact-no-slip");
+        if super::completed(&mut c, &r) {
+            super::impact_heights::check(
+                &mut c,
+                "H/dp 60, no_slip",
+                None,
+                quasi,
+                |g| normalised(&r, g, 0, Some(100.0)),
+                integral,
+            );
+        }
     }
     c.finish()
 }

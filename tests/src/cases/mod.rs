@@ -12,6 +12,7 @@ mod diffusion;
 mod floating;
 mod hinged_cylinder;
 mod impact;
+mod impact_heights;
 mod kleefsman;
 mod open_restart;
 mod open_still;

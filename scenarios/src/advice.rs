@@ -1,0 +1,58 @@
+//! Advice on a valid scene whose settings are known to cost accuracy in what it measures.
+//! `spindrift check` prints it, and a run keeps it among summary.json's warnings; neither
+//! refuses the scene, as the user may want the setting on purpose (to compare, say).
+
+use crate::scene::{Gauge, Scene, Slip, WallKind};
+
+/// One line per setting the scene would be better without.
+pub fn advice(scene: &Scene) -> Vec<String> {
+    let mut out = vec![];
+    let ph = &scene.physics;
+    let transducers = scene
+        .gauges
+        .iter()
+        .any(|g| matches!(g, Gauge::WallPressure { .. }));
+    if transducers && ph.walls == WallKind::Mdbc && ph.mdbc_slip != Slip::FreeSlip {
+        // Measured on dambreak-impact-2d against De Courcy et al. (2024) (docs/validation.md):
+        // the artificial viscosity's shear on such a wall slows the surge along the bed.
+        out.push(format!(
+            "physics.mdbc_slip is {:?}: the artificial viscosity's shear at the wall slows \
+             water running along it, and wall pressures after an impact read low (quasi-steady \
+             load 36-44% low at H/dp 60 on the dambreak-impact-2d scene, within 3% with \
+             \"free_slip\"); for wall-pressure gauges use \"free_slip\" (docs/validation.md, \
+             Impact pressure on a wall)",
+            slip_name(ph.mdbc_slip)
+        ));
+    }
+    out
+}
+
+fn slip_name(s: Slip) -> &'static str {
+    match s {
+        Slip::NoSlip => "no_slip",
+        Slip::FreeSlip => "free_slip",
+        Slip::WallVelocity => "wall_velocity",
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn transducers_on_walls_with_shear_are_advised_free_slip() {
+        let mut scene = crate::builtin::resolve("dambreak-impact-2d").unwrap();
+        assert!(advice(&scene).is_empty(), "{:?}", advice(&scene));
+        for slip in [Slip::NoSlip, Slip::WallVelocity] {
+            scene.physics.mdbc_slip = slip;
+            let a = advice(&scene);
+            assert_eq!(a.len(), 1);
+            assert!(a[0].contains("physics.mdbc_slip") && a[0].contains(slip_name(slip)));
+        }
+        // DBC walls have no slip setting; a scene without transducers measures no wall load.
+        scene.physics.walls = WallKind::Dbc;
+        assert!(advice(&scene).is_empty());
+        let still = crate::builtin::resolve("still-tank-2d").unwrap();
+        assert!(advice(&still).is_empty());
+    }
+}
