@@ -16,7 +16,7 @@ pub fn advice(scene: &Scene) -> Vec<String> {
         // Measured on dambreak-impact-2d against De Courcy et al. (2024) (docs/validation.md):
         // the artificial viscosity's shear on such a wall slows the surge along the bed.
         out.push(format!(
-            "physics.mdbc_slip is {:?}: the artificial viscosity's shear at the wall slows \
+            "physics.mdbc_slip is {}: the artificial viscosity's shear at the wall slows \
              water running along it, and wall pressures after an impact read low (quasi-steady \
              load 36-44% low at H/dp 60 on the dambreak-impact-2d scene, within 3% with \
              \"free_slip\"); for wall-pressure gauges use \"free_slip\" (docs/validation.md, \
@@ -27,12 +27,9 @@ pub fn advice(scene: &Scene) -> Vec<String> {
     out
 }
 
-fn slip_name(s: Slip) -> &'static str {
-    match s {
-        Slip::NoSlip => "no_slip",
-        Slip::FreeSlip => "free_slip",
-        Slip::WallVelocity => "wall_velocity",
-    }
+/// The setting as a scene file spells it, quoted.
+fn slip_name(s: Slip) -> String {
+    serde_json::to_string(&s).expect("a unit variant serialises")
 }
 
 #[cfg(test)]
@@ -47,7 +44,7 @@ mod tests {
             scene.physics.mdbc_slip = slip;
             let a = advice(&scene);
             assert_eq!(a.len(), 1);
-            assert!(a[0].contains("physics.mdbc_slip") && a[0].contains(slip_name(slip)));
+            assert!(a[0].contains("physics.mdbc_slip") && a[0].contains(&slip_name(slip)));
         }
         // DBC walls have no slip setting; a scene without transducers measures no wall load.
         scene.physics.walls = WallKind::Dbc;

@@ -15,6 +15,7 @@ use crate::corrected::density_near;
 use crate::grid::Grid;
 use crate::model::Model;
 use crate::particles::Particles;
+use crate::rigid::cross;
 
 /// A flush-mounted pressure sensor: the centre of its face on the wetted surface, the
 /// surface's normal into the fluid and the face's diameter (0: a point).
@@ -70,10 +71,12 @@ impl Transducer {
                 .map_or(0.0, |rho| model.eos.pressure(rho))
         };
         let face = self.points.iter().map(|&(x, w)| w * at(x)).sum::<f64>();
-        Reading {
-            face,
-            centre: at(self.centre),
-        }
+        // A point sensor's face is its centre: one interpolation, not two.
+        let centre = match self.points.as_slice() {
+            [(x, _)] if *x == self.centre => face,
+            _ => at(self.centre),
+        };
+        Reading { face, centre }
     }
 }
 
@@ -115,14 +118,6 @@ fn disc(c: [f64; 3], n: [f64; 3], d: f64, dp: f64) -> Vec<([f64; 3], f64)> {
         }
     }
     out
-}
-
-fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
 }
 
 fn unit(a: [f64; 3]) -> [f64; 3] {
