@@ -13,7 +13,7 @@ use crate::math::{DQuat, DVec3, Pose};
 use rapier3d_f64::prelude::*;
 
 /// A contact shape, centred on its pose's origin.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub enum ContactShape {
     /// A box of these half extents along the pose's axes (m).
     Cuboid {
@@ -26,6 +26,17 @@ pub enum ContactShape {
     },
     Ball {
         radius: f64,
+    },
+    /// A triangle surface (counter-clockwise seen from outside), for a fixed obstacle: rapier
+    /// finds contacts of convex shapes against each triangle.
+    TriMesh {
+        vertices: Vec<DVec3>,
+        faces: Vec<[u32; 3]>,
+    },
+    /// The convex hull of these points, for a body of any shape: a concave body touches
+    /// through its hull.
+    ConvexHull {
+        points: Vec<DVec3>,
     },
 }
 
@@ -60,7 +71,7 @@ impl ContactMaterial {
 }
 
 /// A shape placed in a frame: the body frame for a body's collider, the world for an obstacle.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct ContactSpec {
     pub shape: ContactShape,
     pub pose: Pose,
@@ -77,7 +88,7 @@ impl ContactSpec {
                 Err(format!("{what} {v} must be finite and > 0"))
             }
         };
-        let (builder, turn) = match self.shape {
+        let (builder, turn) = match &self.shape {
             ContactShape::Cuboid { half } => {
                 for v in half.to_array() {
                     positive("half extent", v)?;
@@ -91,15 +102,25 @@ impl ContactSpec {
                 radius,
                 half_height,
             } => {
-                positive("radius", radius)?;
-                positive("half height", half_height)?;
+                positive("radius", *radius)?;
+                positive("half height", *half_height)?;
                 // rapier's cylinder runs along its y axis; ours along z.
                 let turn = DQuat::from_rotation_x(std::f64::consts::FRAC_PI_2);
-                (ColliderBuilder::cylinder(half_height, radius), turn)
+                (ColliderBuilder::cylinder(*half_height, *radius), turn)
             }
             ContactShape::Ball { radius } => {
-                positive("radius", radius)?;
-                (ColliderBuilder::ball(radius), DQuat::IDENTITY)
+                positive("radius", *radius)?;
+                (ColliderBuilder::ball(*radius), DQuat::IDENTITY)
+            }
+            ContactShape::TriMesh { vertices, faces } => {
+                let b = ColliderBuilder::trimesh(vertices.clone(), faces.clone())
+                    .map_err(|e| format!("triangle mesh refused: {e:?}"))?;
+                (b, DQuat::IDENTITY)
+            }
+            ContactShape::ConvexHull { points } => {
+                let b = ColliderBuilder::convex_hull(points)
+                    .ok_or("the points have no convex hull (fewer than four, or flat)")?;
+                (b, DQuat::IDENTITY)
             }
         };
         if !self.pose.is_finite() {
@@ -203,7 +224,7 @@ mod tests {
         )
         .unwrap();
         for o in obstacles {
-            b.add_obstacle(*o).unwrap();
+            b.add_obstacle(o.clone()).unwrap();
         }
         b.build()
     }
@@ -246,6 +267,67 @@ mod tests {
         );
         assert!((s.com.z - 0.1).abs() < 2e-3, "centre at z = {}", s.com.z);
         assert!(s.linvel.length() < 1e-3, "still moving: {:?}", s.linvel);
+    }
+
+    /// The same drop onto a floor given as two triangles (an obstacle from a mesh) and, the
+    /// other way round, a cube given as the hull of its corners onto the box floor: each rests
+    /// with its centre at its half height.
+    #[test]
+    fn mesh_floors_and_hull_bodies_hold_a_cube() {
+        let c = |x: f64, y: f64| DVec3::new(x, y, 0.0);
+        let sheet = ContactSpec {
+            shape: ContactShape::TriMesh {
+                vertices: vec![c(-5.0, -5.0), c(5.0, -5.0), c(5.0, 5.0), c(-5.0, 5.0)],
+                faces: vec![[0, 1, 2], [0, 2, 3]],
+            },
+            pose: Pose::IDENTITY,
+            material: ContactMaterial::YIELDING,
+        };
+        let mut g = graph_with_cube(
+            DVec3::new(0.0, 0.0, 0.15),
+            DVec3::ZERO,
+            10.0,
+            STEEL,
+            &[sheet],
+            G,
+        );
+        for _ in 0..2000 {
+            g.step(1e-3).unwrap();
+        }
+        let z = g.body_state(id(&g)).com.z;
+        assert!(
+            (z - 0.1).abs() < 2e-3,
+            "on the mesh floor: centre at z = {z}"
+        );
+
+        let mut b = BodyGraph::builder(GraphConfig {
+            gravity: G,
+            ..GraphConfig::default()
+        });
+        let at = DVec3::new(0.0, 0.0, 0.15);
+        let body = b
+            .add_body(crate::BodySpec::new("cube", cube(10.0, 0.1, at)))
+            .unwrap();
+        b.add(Free::new("cube.free", body)).unwrap();
+        let corners = (0..8)
+            .map(|i| {
+                let s = |bit: usize| if i & bit == 0 { -0.1 } else { 0.1 };
+                at + DVec3::new(s(1), s(2), s(4))
+            })
+            .collect();
+        let hull = ContactSpec {
+            shape: ContactShape::ConvexHull { points: corners },
+            pose: Pose::IDENTITY,
+            material: STEEL,
+        };
+        b.add_collider(body, hull).unwrap();
+        b.add_obstacle(floor()).unwrap();
+        let mut g = b.build();
+        for _ in 0..2000 {
+            g.step(1e-3).unwrap();
+        }
+        let z = g.body_state(body).com.z;
+        assert!((z - 0.1).abs() < 2e-3, "a hull body: centre at z = {z}");
     }
 
     /// Pushed along x at 1 m/s² towards a wall 0.5 m away, the cube stops at the wall and stays.
@@ -379,7 +461,7 @@ mod tests {
                 restitution: 1.5,
             },
         };
-        let e = b.add_collider(id, bad).unwrap_err().to_string();
+        let e = b.add_collider(id, bad.clone()).unwrap_err().to_string();
         assert!(e.contains("restitution 1.5"), "{e}");
         let flat = ContactSpec {
             shape: ContactShape::Ball { radius: 0.0 },

@@ -16,6 +16,8 @@ pub struct Built {
     pub state: State,
     pub n_fluid: usize,
     pub n_wall: usize,
+    /// The wall particles each of the scene's walls made, in the scene's order.
+    pub wall_counts: Vec<usize>,
     /// The particles of each body (ids after the walls'), in the scene's order.
     pub bodies: Vec<Vec<coupling::BodyParticle>>,
     /// The inlet and outlet, when the scene has any (already initialised in `state`).
@@ -56,7 +58,7 @@ pub fn build_within(
     }
     crate::estimate::Estimate::of(&scene).admit(max_memory)?;
     let dp = scene.dp;
-    let g = geometry::generate(&scene, dp);
+    let g = geometry::generate(&scene, dp)?;
     if g.fluid.is_empty() {
         return Err(SceneError::Range {
             field: "fluid".into(),
@@ -85,6 +87,7 @@ pub fn build_within(
         open,
         n_fluid: g.fluid.len(),
         n_wall: g.walls.len(),
+        wall_counts: g.wall_spans.iter().map(|r| r.len()).collect(),
         bodies,
         scene,
         model,

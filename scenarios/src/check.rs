@@ -90,6 +90,7 @@ pub fn report(b: &Built, threads: usize) -> String {
     for (body, parts) in b.scene.bodies.iter().zip(&b.bodies) {
         s += &format!("particles_body_{}: {}\n", body.name, parts.len());
     }
+    s += &meshes(b);
     if matches!(m.walls, sph_core::WallTreatment::Mdbc { .. }) {
         let layers = crate::wall_support::layers_needed(m.h, m.dim.n(), m.dp);
         s += &format!(
@@ -105,6 +106,39 @@ pub fn report(b: &Built, threads: usize) -> String {
     s += &format!("runtime_estimate: {secs:.0} s on {threads} threads\n");
     for a in crate::advice::advice(&b.scene) {
         s += &format!("advice: {a}\n");
+    }
+    s
+}
+
+/// One line per mesh shape: its file, triangles, particles and layers.
+fn meshes(b: &Built) -> String {
+    let walls = b.scene.walls.iter().enumerate();
+    let walls = walls.map(|(i, w)| (format!("walls[{i}]"), w, b.wall_counts[i]));
+    let bodies = b.scene.bodies.iter().zip(&b.bodies);
+    let bodies = bodies.map(|(body, p)| (format!("body {}", body.name), &body.shape, p.len()));
+    let mut s = String::new();
+    for (what, w, n) in walls.chain(bodies) {
+        let crate::scene::Wall::Mesh(m) = w else {
+            continue;
+        };
+        let Ok(p) = crate::mesh::Placed::of(m, b.scene.dim) else {
+            continue;
+        };
+        let kind = if m.solid { "solid" } else { "sheet" };
+        let layers = m
+            .layers
+            .map_or("filled".to_string(), |l| format!("{l} layers"));
+        s += &format!(
+            "mesh {what}: {} ({} triangles, {:.3}..{:.3} m × {:.3}..{:.3} m × {:.3}..{:.3} m), {kind}, {layers}: {n} particles\n",
+            m.path,
+            p.faces.len(),
+            p.min[0],
+            p.max[0],
+            p.min[1],
+            p.max[1],
+            p.min[2],
+            p.max[2]
+        );
     }
     s
 }

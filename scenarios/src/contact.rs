@@ -27,7 +27,7 @@ pub(crate) fn add(scene: &Scene, g: &mut GraphBuilder, ids: &[BodyId]) -> Result
             friction: c.friction,
             restitution: c.restitution,
         };
-        for (shape, pose) in pieces(&b.shape, scene) {
+        for (shape, pose) in pieces(&b.shape, scene, true) {
             g.add_collider(
                 id,
                 ContactSpec {
@@ -39,7 +39,7 @@ pub(crate) fn add(scene: &Scene, g: &mut GraphBuilder, ids: &[BodyId]) -> Result
         }
     }
     for w in &scene.walls {
-        for (shape, pose) in pieces(w, scene) {
+        for (shape, pose) in pieces(w, scene, false) {
             g.add_obstacle(ContactSpec {
                 shape,
                 pose,
@@ -65,10 +65,39 @@ fn cuboid(lo: [f64; 3], hi: [f64; 3], dim: u32) -> (ContactShape, Pose) {
 }
 
 /// The contact shapes of a wall or body shape: a box or cylinder as one solid (its surface
-/// where the fluid meets it), a tank as the slabs outside its inner faces.
-fn pieces(w: &Wall, scene: &Scene) -> Vec<(ContactShape, Pose)> {
+/// where the fluid meets it), a tank as the slabs outside its inner faces, a mesh as its
+/// triangles (a wall) or their convex hull (a body, `body`).
+fn pieces(w: &Wall, scene: &Scene, body: bool) -> Vec<(ContactShape, Pose)> {
     let dim = scene.dim;
     match *w {
+        Wall::Mesh(ref m) => {
+            let Ok(p) = crate::mesh::Placed::of(m, dim) else {
+                return vec![];
+            };
+            // A 2-D prism spans the same width across y as the other 2-D shapes.
+            let (y0, y1) = (p.min[1], p.max[1]);
+            let vertices: Vec<DVec3> = p
+                .vertices
+                .iter()
+                .map(|v| {
+                    if dim == 2 {
+                        let y = HALF_WIDTH_2D * (2.0 * (v.y - y0) / (y1 - y0) - 1.0);
+                        DVec3::new(v.x, y, v.z)
+                    } else {
+                        *v
+                    }
+                })
+                .collect();
+            let shape = if body {
+                ContactShape::ConvexHull { points: vertices }
+            } else {
+                ContactShape::TriMesh {
+                    vertices,
+                    faces: p.faces.clone(),
+                }
+            };
+            vec![(shape, Pose::IDENTITY)]
+        }
         Wall::Box { min, max, .. } => vec![cuboid(min, max, dim)],
         Wall::Cylinder {
             center,

@@ -175,7 +175,26 @@ fn shape(scene: &Scene, w: &Wall) -> u128 {
             *layers,
             *closed_bottom,
         ),
+        Wall::Mesh(m) => mesh(scene, m),
     }
+}
+
+/// A mesh's particles from its volume and surface (a solid's whole inside, or `layers` of its
+/// surface): an estimate within a layer, as a curved face cuts the lattice.
+fn mesh(scene: &Scene, m: &crate::scene::MeshShape) -> u128 {
+    let Ok(placed) = crate::mesh::Placed::of(m, scene.dim) else {
+        return 0;
+    };
+    let d = scene.dim as i32;
+    let (volume, area) = placed.measure(scene.dim);
+    let filled = volume / scene.dp.powi(d);
+    let shell = |l: u32| area * l as f64 * scene.dp / scene.dp.powi(d);
+    let n = match (m.solid, m.layers) {
+        (true, None) => filled,
+        (true, Some(l)) => filled.min(shell(l)),
+        (false, l) => shell(l.unwrap_or(1)),
+    };
+    n.ceil().max(0.0) as u128
 }
 
 /// The shell of `layers` around the wetted box (none across a periodic axis or the open top).
@@ -362,6 +381,12 @@ fn bounds(scene: &Scene, margin: f64) -> ([f64; 3], [f64; 3]) {
                 [center[0] - radius, center[1] - radius, *z_min],
                 [center[0] + radius, center[1] + radius, *z_max],
             ),
+            Wall::Mesh(m) => {
+                if let Ok(p) = crate::mesh::Placed::of(m, scene.dim) {
+                    let l = m.layers.unwrap_or(0) as f64 * dp;
+                    add(p.min.map(|v| v - l), p.max.map(|v| v + l));
+                }
+            }
         }
     }
     let height = max[2] - min[2];
@@ -384,7 +409,7 @@ mod tests {
     fn the_estimate_counts_the_built_in_scenes() {
         for (name, _) in crate::builtin::SCENES {
             let scene = crate::builtin::resolve(name).unwrap();
-            let g = crate::geometry::generate(&scene, scene.dp);
+            let g = crate::geometry::generate(&scene, scene.dp).unwrap();
             let e = Estimate::of(&scene);
             let nf = scene.fluid.len();
             let nw = scene.walls.len();

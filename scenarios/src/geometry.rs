@@ -3,7 +3,9 @@
 //! gets its mDBC mirror vector (ghost − particle) from the geometry: the closest point of the
 //! wetted surface, which makes corners mirror through the corner point.
 
+use crate::mesh;
 use crate::scene::{FluidBlock, Scene, Wall};
+use crate::validate::SceneError;
 
 /// A wall particle and its mirror vector x_ghost − x (zero: no ghost, keeps ρ0).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -46,28 +48,86 @@ fn axes(dim: u32) -> &'static [usize] {
     }
 }
 
-pub fn generate(scene: &Scene, dp: f64) -> Generated {
+/// The particles of a scene at `dp`. Fails only where a mesh file cannot be read or placed
+/// (validation reads each one first, so a validated scene fails only if its file changed).
+pub fn generate(scene: &Scene, dp: f64) -> Result<Generated, SceneError> {
+    let meshes = Meshes::of(scene)?;
     let mut g = Generated::default();
-    for w in &scene.walls {
+    for (i, w) in scene.walls.iter().enumerate() {
         let start = g.walls.len();
-        shape(&mut g, scene, dp, w);
+        shape(&mut g, scene, dp, w, meshes.wall(i));
         g.wall_spans.push(start..g.walls.len());
     }
-    for b in &scene.bodies {
+    for (i, b) in scene.bodies.iter().enumerate() {
         let mut one = Generated::default();
-        shape(&mut one, scene, dp, &b.shape);
+        shape(&mut one, scene, dp, &b.shape, meshes.body(i));
         g.bodies.push(one.walls);
     }
     for (bi, b) in scene.fluid.iter().enumerate() {
-        fluid_block(&mut g, scene, dp, b, &scene.fluid[..bi]);
+        fluid_block(&mut g, scene, dp, b, &scene.fluid[..bi], &meshes);
     }
-    g
+    Ok(g)
+}
+
+/// The scene's mesh shapes placed once, walls then bodies, None for the other shapes.
+struct Meshes {
+    placed: Vec<Option<mesh::Placed>>,
+    n_walls: usize,
+}
+
+impl Meshes {
+    fn of(scene: &Scene) -> Result<Meshes, SceneError> {
+        let shapes = scene.walls.iter().map(|w| ("walls", w));
+        let bodies = scene.bodies.iter().map(|b| ("bodies", &b.shape));
+        let mut placed = vec![];
+        for (i, (what, w)) in shapes.chain(bodies).enumerate() {
+            placed.push(match w {
+                Wall::Mesh(m) => Some(mesh::Placed::of(m, scene.dim).map_err(|e| {
+                    let k = if what == "walls" {
+                        i
+                    } else {
+                        i - scene.walls.len()
+                    };
+                    let field = if what == "walls" {
+                        format!("walls[{k}].mesh.path")
+                    } else {
+                        format!("bodies[{k}].shape.mesh.path")
+                    };
+                    SceneError::Range {
+                        field,
+                        value: format!("{:?}", m.path),
+                        allowed: format!("a mesh file this program reads: {e}"),
+                    }
+                })?),
+                _ => None,
+            });
+        }
+        Ok(Meshes {
+            placed,
+            n_walls: scene.walls.len(),
+        })
+    }
+
+    fn wall(&self, i: usize) -> Option<&mesh::Placed> {
+        self.placed[i].as_ref()
+    }
+
+    fn body(&self, i: usize) -> Option<&mesh::Placed> {
+        self.placed[self.n_walls + i].as_ref()
+    }
 }
 
 /// The lattice points of one fluid block outside every obstacle and every earlier block
 /// (`before`): where blocks overlap, the earlier one fills the overlap and each point is placed
 /// once.
-fn fluid_block(g: &mut Generated, scene: &Scene, dp: f64, b: &FluidBlock, before: &[FluidBlock]) {
+fn fluid_block(
+    g: &mut Generated,
+    scene: &Scene,
+    dp: f64,
+    b: &FluidBlock,
+    before: &[FluidBlock],
+    meshes: &Meshes,
+) {
     let FluidBlock::Box { min, max } = b;
     let n: Vec<i64> = (0..3)
         .map(|k| {
@@ -98,7 +158,7 @@ fn fluid_block(g: &mut Generated, scene: &Scene, dp: f64, b: &FluidBlock, before
                     at(min[1], j, dp)
                 };
                 let x = [at(min[0], i, dp), y, at(min[2], k, dp)];
-                if !inside_solid(scene, x) && !filled(x) {
+                if !inside_solid(scene, x, meshes) && !filled(x) {
                     g.fluid.push(x);
                     g.fluid_top.push(top);
                 }
@@ -108,8 +168,13 @@ fn fluid_block(g: &mut Generated, scene: &Scene, dp: f64, b: &FluidBlock, before
 }
 
 /// Adds the particles of one wall or body shape to `g.walls`.
-fn shape(g: &mut Generated, scene: &Scene, dp: f64, w: &Wall) {
+fn shape(g: &mut Generated, scene: &Scene, dp: f64, w: &Wall, placed: Option<&mesh::Placed>) {
     match w {
+        Wall::Mesh(m) => {
+            let placed = placed.expect("every mesh shape is placed");
+            g.walls
+                .extend(mesh::particles(placed, scene.dim, dp, m.layers));
+        }
         Wall::Tank {
             min,
             max,
@@ -146,14 +211,18 @@ fn shape(g: &mut Generated, scene: &Scene, dp: f64, w: &Wall) {
     }
 }
 
-/// True where a point lies inside an obstacle (box or cylinder); fluid is not placed there.
-fn inside_solid(scene: &Scene, x: [f64; 3]) -> bool {
+/// True where a point lies inside an obstacle (box, cylinder, or behind a mesh's surface); fluid
+/// is not placed there.
+fn inside_solid(scene: &Scene, x: [f64; 3], meshes: &Meshes) -> bool {
     let shapes = scene
         .walls
         .iter()
         .chain(scene.bodies.iter().map(|b| &b.shape));
-    shapes.into_iter().any(|w| match w {
+    shapes.zip(&meshes.placed).any(|(w, placed)| match w {
         Wall::Tank { .. } => false,
+        Wall::Mesh(_) => placed
+            .as_ref()
+            .is_some_and(|m| mesh::inside(m, x, scene.dim)),
         Wall::Box { min, max, .. } => axes(scene.dim)
             .iter()
             .all(|&k| x[k] > min[k] && x[k] < max[k]),
@@ -396,7 +465,7 @@ mod tests {
           "fluid":[{"box":{"min":[0,0,0],"max":[1,0,2]}}],
           "walls":[{"tank":{"min":[0,0,0],"max":[4,0,3],"layers":1}}]}"#,
         );
-        let g = generate(&s, 0.01);
+        let g = generate(&s, 0.01).unwrap();
         assert_eq!(g.fluid.len(), 20_000);
         assert_eq!(g.walls.len(), 402 + 2 * 300);
         // A corner particle mirrors through the corner point.
@@ -421,9 +490,9 @@ mod tests {
               "walls":[{{"tank":{{"min":[0,0,0],"max":[1,{y},1],"layers":4}}}}]}}"#
             ))
         };
-        let g = generate(&two(2, "0"), 0.02);
+        let g = generate(&two(2, "0"), 0.02).unwrap();
         assert_eq!(g.fluid.len(), 25 * 25 + 5 * 25);
-        let g = generate(&two(3, "0.2"), 0.02);
+        let g = generate(&two(3, "0.2"), 0.02).unwrap();
         assert_eq!(g.fluid.len(), 30 * 10 * 25);
         let mut keys: Vec<[i64; 3]> = g
             .fluid
@@ -450,7 +519,7 @@ mod tests {
                     {"name":"c","shape":{"cylinder":{"center":[0.8,0.2,0],"radius":0.05,"z_min":0.05,"z_max":0.35,"layers":2}},
                      "mass":{"density":800},"joint":"fixed"}]}"#,
         );
-        let g = generate(&s, 0.02);
+        let g = generate(&s, 0.02).unwrap();
         let inside = |x: &[f64; 3]| {
             let in_box = |lo: [f64; 3], hi: [f64; 3]| (0..3).all(|k| x[k] > lo[k] && x[k] < hi[k]);
             let in_cyl = |c: [f64; 2], r: f64, z0: f64, z1: f64| {
@@ -474,7 +543,7 @@ mod tests {
           "fluid":[{"box":{"min":[-0.5,-0.5,0],"max":[0.5,0.5,0.2]}}],
           "walls":[{"cylinder":{"center":[0,0,0],"radius":0.0825,"z_min":0,"z_max":0.2,"layers":3}}]}"#,
         );
-        let g = generate(&s, 0.02);
+        let g = generate(&s, 0.02).unwrap();
         // Ring radii 0.0725, 0.0525, 0.0325 m: 23 + 16 + 10 particles per level, 10 levels.
         assert_eq!(g.walls.len(), (23 + 16 + 10) * 10);
         for w in &g.walls {
@@ -497,7 +566,7 @@ mod tests {
           "fluid":[{"box":{"min":[-0.5,-0.5,0],"max":[0.5,0.5,0.4]}}],
           "walls":[{"cylinder":{"center":[0,0,0],"radius":0.0825,"z_min":0.2,"z_max":0.4,"layers":2,"closed_bottom":true}}]}"#,
         );
-        let g = generate(&s, 0.02);
+        let g = generate(&s, 0.02).unwrap();
         // Levels 0–1: rings 23 + 16 + 10 + 4 and a centre particle; levels 2–9: 23 + 16.
         assert_eq!(g.walls.len(), 2 * (23 + 16 + 10 + 4 + 1) + 8 * (23 + 16));
         for w in &g.walls {

@@ -250,6 +250,37 @@ pub enum Wall {
         #[serde(default)]
         closed_bottom: bool,
     },
+    /// A triangle mesh from an STL (binary or ASCII) or OBJ file (`crate::mesh`).
+    Mesh(MeshShape),
+}
+
+/// A shape from a triangle-mesh file, placed by `scale`, then `rotate`, then `translate`. Each
+/// triangle's winding (counter-clockwise seen from outside) points its normal into the fluid.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MeshShape {
+    /// The file: `.stl` or `.obj`; a relative path is taken from the scene file's folder.
+    pub path: String,
+    /// A factor on every coordinate (0.001 for a file in millimetres).
+    #[serde(default = "unit")]
+    pub scale: f64,
+    /// Degrees about x, then y, then z (fixed axes), about the file's origin.
+    #[serde(default)]
+    pub rotate: [f64; 3],
+    /// Metres added after scaling and turning.
+    #[serde(default)]
+    pub translate: [f64; 3],
+    /// true: a closed solid, filled (or `layers` deep from its surface); false: a sheet of
+    /// `layers` behind the wetted side of an open or closed surface (a bed, a hull's skin).
+    #[serde(default = "yes")]
+    pub solid: bool,
+    /// Layers from the wetted surface inward; a solid is filled when absent; a sheet needs it.
+    #[serde(default)]
+    pub layers: Option<u32>,
+}
+
+fn unit() -> f64 {
+    1.0
 }
 
 fn one() -> u32 {

@@ -20,8 +20,15 @@ pub enum SceneError {
     },
 }
 
-/// Parses JSON text into a scene and checks every value.
+/// Parses JSON text into a scene and checks every value; mesh paths are taken as they are
+/// (from the working directory when relative).
 pub fn parse(text: &str) -> Result<Scene, SceneError> {
+    let scene = parse_unchecked(text)?;
+    validate(&scene)?;
+    Ok(scene)
+}
+
+fn parse_unchecked(text: &str) -> Result<Scene, SceneError> {
     let de = &mut serde_json::Deserializer::from_str(text);
     let scene: Scene = serde_path_to_error::deserialize(de).map_err(|e| {
         let path = e.path().to_string();
@@ -31,16 +38,28 @@ pub fn parse(text: &str) -> Result<Scene, SceneError> {
             message: format!("{inner}"),
         }
     })?;
-    validate(&scene)?;
     Ok(scene)
 }
 
+/// Reads a scene file; a relative mesh path in it is taken from the file's folder.
 pub fn load(path: &std::path::Path) -> Result<Scene, SceneError> {
     let text = std::fs::read_to_string(path).map_err(|source| SceneError::Io {
         path: path.display().to_string(),
         source,
     })?;
-    parse(&text)
+    let mut scene = parse_unchecked(&text)?;
+    let base = path.parent().unwrap_or(std::path::Path::new(""));
+    let shapes = scene
+        .walls
+        .iter_mut()
+        .chain(scene.bodies.iter_mut().map(|b| &mut b.shape));
+    for w in shapes {
+        if let Wall::Mesh(m) = w {
+            crate::mesh::resolve(m, base);
+        }
+    }
+    validate(&scene)?;
+    Ok(scene)
 }
 
 pub(crate) fn range(
@@ -376,6 +395,7 @@ fn output(o: &crate::scene::Output) -> Result<(), SceneError> {
 /// Checks one wall (or body shape) under the field name `prefix`.
 pub(crate) fn wall(prefix: &str, w: &Wall, s: &Scene) -> Result<(), SceneError> {
     match w {
+        Wall::Mesh(m) => crate::validate_mesh::mesh(&format!("{prefix}.mesh"), m, s)?,
         Wall::Tank {
             min, max, layers, ..
         } => {

@@ -51,8 +51,17 @@ pub(crate) fn bodies(s: &Scene) -> Result<(), SceneError> {
             return Err(SceneError::Range {
                 field: format!("{at}.shape"),
                 value: "tank".into(),
-                allowed: "a box or a cylinder".into(),
+                allowed: "a box, a cylinder or a mesh".into(),
             });
+        }
+        if let (Wall::Mesh(m), BodyMass::Density(_)) = (&b.shape, &b.mass) {
+            if !m.solid {
+                return Err(SceneError::Range {
+                    field: format!("{at}.shape.mesh.solid"),
+                    value: "false".into(),
+                    allowed: "true for a body whose mass comes from a density: its mass properties need a closed mesh (a hollow hull: \"solid\": true with \"layers\"); or give the mass explicitly".into(),
+                });
+            }
         }
         wall(&format!("{at}.shape"), &b.shape, s)?;
         mass(&at, &b.mass)?;

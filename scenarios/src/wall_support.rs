@@ -228,6 +228,8 @@ fn field(prefix: &str, w: &Wall) -> String {
             layers: Some(_), ..
         } => format!("{prefix}.cylinder.layers"),
         Wall::Cylinder { .. } => format!("{prefix}.cylinder.radius"),
+        Wall::Mesh(m) if m.layers.is_some() => format!("{prefix}.mesh.layers"),
+        Wall::Mesh(_) => format!("{prefix}.mesh (its size)"),
     }
 }
 
