@@ -53,7 +53,9 @@ fn wave(backend: BackendKind) -> Scene {
     let outlet = s.outlet.as_mut().unwrap();
     outlet.x = end;
     outlet.layers = 4;
-    let FluidBlock::Box { max, .. } = &mut s.fluid[0];
+    let FluidBlock::Box { max, .. } = &mut s.fluid[0] else {
+        unreachable!("the flume's fluid is a box")
+    };
     max[0] = end;
     s.damping[0].x0 = 2.8;
     s.damping[0].x1 = end;

@@ -2,7 +2,8 @@
 //! `spindrift check` prints it, and a run keeps it among summary.json's warnings; neither
 //! refuses the scene, as the user may want the setting on purpose (to compare, say).
 
-use crate::scene::{Gauge, Scene, Slip, WallKind};
+use crate::scene::{Gauge, Scene, Slip, Wall, WallKind};
+use crate::scene_open::WaveSpec;
 
 /// One line per setting the scene would be better without.
 pub fn advice(scene: &Scene) -> Vec<String> {
@@ -21,6 +22,25 @@ pub fn advice(scene: &Scene) -> Vec<String> {
              load 36-44% low at H/dp 60 on the dambreak-impact-2d scene, within 3% with \
              \"free_slip\"); for wall-pressure gauges use \"free_slip\" (docs/validation.md, \
              Impact pressure on a wall)",
+            slip_name(ph.mdbc_slip)
+        ));
+    }
+    let sheet = scene
+        .walls
+        .iter()
+        .any(|w| matches!(w, Wall::Mesh(m) if !m.solid));
+    let waves = scene
+        .inlet
+        .as_ref()
+        .is_some_and(|i| !matches!(i.wave, WaveSpec::Still));
+    if sheet && waves && ph.walls == WallKind::Mdbc && ph.mdbc_slip != Slip::FreeSlip {
+        // Measured on scenes/beach-2d.json against linear shoaling (docs/meshes.md).
+        out.push(format!(
+            "physics.mdbc_slip is {}: waves made at the inlet run over a bed sheet, and the \
+             artificial viscosity's shear at a no-slip bed damps them as they shoal (11-27% \
+             below linear shoaling on a 1:20 beach at dp 0.01 m, 4-10% with \"free_slip\"); \
+             for waves over a bed use \"free_slip\" (docs/meshes.md, A wave shoaling on a \
+             1:20 beach)",
             slip_name(ph.mdbc_slip)
         ));
     }
@@ -51,5 +71,18 @@ mod tests {
         assert!(advice(&scene).is_empty());
         let still = crate::builtin::resolve("still-tank-2d").unwrap();
         assert!(advice(&still).is_empty());
+    }
+
+    #[test]
+    fn waves_over_a_no_slip_bed_sheet_are_advised_free_slip() {
+        let file = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenes/beach-2d.json");
+        let mut scene = crate::validate::load(&file).unwrap();
+        assert!(advice(&scene).is_empty(), "{:?}", advice(&scene));
+        scene.physics.mdbc_slip = Slip::NoSlip;
+        let a = advice(&scene);
+        assert!(a.len() == 1 && a[0].contains("shoal"), "{a:?}");
+        // Flat-bed flumes (box beds) were validated on no-slip: no advice.
+        let flume = crate::builtin::resolve("waves-regular-2d").unwrap();
+        assert!(advice(&flume).is_empty());
     }
 }

@@ -2,7 +2,7 @@
 
 use crate::build::Built;
 use crate::estimate::Estimate;
-use crate::scene::{FluidBlock, Scene};
+use crate::scene::Scene;
 
 /// Scenes above this many particles (by the estimate) are reported from the estimate alone:
 /// building them to count takes longer than a check should (about a second per 2e6).
@@ -16,8 +16,8 @@ pub fn report_estimate(scene: &Scene, e: &Estimate, threads: usize) -> String {
     let (lo, hi) = scene
         .fluid
         .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |a, b| {
-            let FluidBlock::Box { min, max } = b;
+        .filter_map(|b| b.bounds(dim))
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |a, (min, max)| {
             (a.0.min(min[2]), a.1.max(max[2]))
         });
     let c0 = ph.sound_speed(hi - lo);

@@ -3,7 +3,7 @@
 //! memory of a run. Answers at once for any scene, so a scene that cannot fit is refused before
 //! anything is allocated.
 
-use crate::scene::{FluidBlock, Scene, Wall};
+use crate::scene::{Scene, Wall};
 use crate::validate::SceneError;
 
 /// One item of a scene and the particles it makes.
@@ -29,10 +29,12 @@ impl Estimate {
         let dp = scene.dp;
         let mut parts = vec![];
         for (i, b) in scene.fluid.iter().enumerate() {
-            let FluidBlock::Box { min, max } = b;
-            // An upper bound: fluid inside an obstacle is not placed.
-            let n = lattice(scene.dim, dp, *min, *max);
-            parts.push(part(format!("fluid[{i}]"), product(&n)));
+            // An upper bound: fluid inside an obstacle is not placed (a mesh region is counted
+            // by its bounding box).
+            let n = b
+                .bounds(scene.dim)
+                .map_or(0, |(min, max)| product(&lattice(scene.dim, dp, min, max)));
+            parts.push(part(format!("fluid[{i}]"), n));
         }
         for (i, w) in scene.walls.iter().enumerate() {
             parts.push(part(format!("walls[{i}]"), shape(scene, w)));
@@ -354,9 +356,8 @@ fn bounds(scene: &Scene, margin: f64) -> ([f64; 3], [f64; 3]) {
         }
     };
     let dp = scene.dp;
-    for b in &scene.fluid {
-        let FluidBlock::Box { min, max } = b;
-        add(*min, *max);
+    for (min, max) in scene.fluid.iter().filter_map(|b| b.bounds(scene.dim)) {
+        add(min, max);
     }
     let shapes = scene
         .walls

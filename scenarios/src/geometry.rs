@@ -63,49 +63,58 @@ pub fn generate(scene: &Scene, dp: f64) -> Result<Generated, SceneError> {
         shape(&mut one, scene, dp, &b.shape, meshes.body(i));
         g.bodies.push(one.walls);
     }
-    for (bi, b) in scene.fluid.iter().enumerate() {
-        fluid_block(&mut g, scene, dp, b, &scene.fluid[..bi], &meshes);
+    for bi in 0..scene.fluid.len() {
+        fluid_block(&mut g, scene, dp, bi, &meshes);
     }
     Ok(g)
 }
 
-/// The scene's mesh shapes placed once, walls then bodies, None for the other shapes.
+/// The scene's mesh shapes placed once, walls then bodies, None for the other shapes, and the
+/// fluid blocks' meshes.
 struct Meshes {
     placed: Vec<Option<mesh::Placed>>,
     n_walls: usize,
+    fluid: Vec<Option<mesh::Placed>>,
 }
 
 impl Meshes {
     fn of(scene: &Scene) -> Result<Meshes, SceneError> {
-        let shapes = scene.walls.iter().map(|w| ("walls", w));
-        let bodies = scene.bodies.iter().map(|b| ("bodies", &b.shape));
+        let place = |m: &crate::scene::MeshShape, field: String| {
+            mesh::Placed::of(m, scene.dim).map_err(|e| SceneError::Range {
+                field,
+                value: format!("{:?}", m.path),
+                allowed: format!("a mesh file this program reads: {e}"),
+            })
+        };
         let mut placed = vec![];
-        for (i, (what, w)) in shapes.chain(bodies).enumerate() {
+        for (i, w) in scene.walls.iter().enumerate() {
             placed.push(match w {
-                Wall::Mesh(m) => Some(mesh::Placed::of(m, scene.dim).map_err(|e| {
-                    let k = if what == "walls" {
-                        i
-                    } else {
-                        i - scene.walls.len()
-                    };
-                    let field = if what == "walls" {
-                        format!("walls[{k}].mesh.path")
-                    } else {
-                        format!("bodies[{k}].shape.mesh.path")
-                    };
-                    SceneError::Range {
-                        field,
-                        value: format!("{:?}", m.path),
-                        allowed: format!("a mesh file this program reads: {e}"),
-                    }
-                })?),
+                Wall::Mesh(m) => Some(place(m, format!("walls[{i}].mesh.path"))?),
                 _ => None,
+            });
+        }
+        for (i, b) in scene.bodies.iter().enumerate() {
+            placed.push(match &b.shape {
+                Wall::Mesh(m) => Some(place(m, format!("bodies[{i}].shape.mesh.path"))?),
+                _ => None,
+            });
+        }
+        let mut fluid = vec![];
+        for (i, b) in scene.fluid.iter().enumerate() {
+            fluid.push(match b {
+                FluidBlock::Mesh(m) => Some(place(m, format!("fluid[{i}].mesh.path"))?),
+                FluidBlock::Box { .. } => None,
             });
         }
         Ok(Meshes {
             placed,
             n_walls: scene.walls.len(),
+            fluid,
         })
+    }
+
+    fn fluid(&self, i: usize) -> Option<&mesh::Placed> {
+        self.fluid[i].as_ref()
     }
 
     fn wall(&self, i: usize) -> Option<&mesh::Placed> {
@@ -120,15 +129,14 @@ impl Meshes {
 /// The lattice points of one fluid block outside every obstacle and every earlier block
 /// (`before`): where blocks overlap, the earlier one fills the overlap and each point is placed
 /// once.
-fn fluid_block(
-    g: &mut Generated,
-    scene: &Scene,
-    dp: f64,
-    b: &FluidBlock,
-    before: &[FluidBlock],
-    meshes: &Meshes,
-) {
-    let FluidBlock::Box { min, max } = b;
+fn fluid_block(g: &mut Generated, scene: &Scene, dp: f64, bi: usize, meshes: &Meshes) {
+    let b = &scene.fluid[bi];
+    let region = meshes.fluid(bi);
+    let (min, max) = match (b, region) {
+        (FluidBlock::Box { min, max }, _) => (*min, *max),
+        (FluidBlock::Mesh(_), Some(m)) => (m.min, m.max),
+        (FluidBlock::Mesh(_), None) => unreachable!("every mesh block is placed"),
+    };
     let n: Vec<i64> = (0..3)
         .map(|k| {
             if scene.dim == 2 && k == 1 {
@@ -138,17 +146,7 @@ fn fluid_block(
             }
         })
         .collect();
-    let top = min[2] + n[2] as f64 * dp;
-    // The region each earlier block's lattice fills: [min, min + n dp) on each axis.
-    let filled = |x: [f64; 3]| {
-        before.iter().any(|e| {
-            let FluidBlock::Box { min, max } = e;
-            axes(scene.dim).iter().all(|&k| {
-                let end = min[k] + count(min[k], max[k], dp) as f64 * dp;
-                x[k] >= min[k] && x[k] < end
-            })
-        })
-    };
+    let mut placed = vec![];
     for k in 0..n[2] {
         for j in 0..n[1] {
             for i in 0..n[0] {
@@ -158,13 +156,43 @@ fn fluid_block(
                     at(min[1], j, dp)
                 };
                 let x = [at(min[0], i, dp), y, at(min[2], k, dp)];
-                if !inside_solid(scene, x, meshes) && !filled(x) {
-                    g.fluid.push(x);
-                    g.fluid_top.push(top);
+                let outside_region = region.is_some_and(|m| !mesh::inside(m, x, scene.dim));
+                if !outside_region
+                    && !inside_solid(scene, x, meshes)
+                    && !filled(scene, dp, bi, meshes, x)
+                {
+                    placed.push(x);
                 }
             }
         }
     }
+    // Hydrostatic initial density counts depth from the block's top lattice row.
+    let top = placed
+        .iter()
+        .map(|x| x[2])
+        .fold(f64::NEG_INFINITY, f64::max)
+        + 0.5 * dp;
+    let top = if region.is_some() {
+        top
+    } else {
+        min[2] + n[2] as f64 * dp
+    };
+    g.fluid_top.extend(std::iter::repeat_n(top, placed.len()));
+    g.fluid.extend(placed);
+}
+
+/// Whether an earlier block (before `bi`) holds the point: a box the region its lattice fills,
+/// [min, min + n dp) on each axis; a mesh its inside.
+fn filled(scene: &Scene, dp: f64, bi: usize, meshes: &Meshes, x: [f64; 3]) -> bool {
+    scene.fluid[..bi].iter().enumerate().any(|(e, b)| match b {
+        FluidBlock::Box { min, max } => axes(scene.dim).iter().all(|&k| {
+            let end = min[k] + count(min[k], max[k], dp) as f64 * dp;
+            x[k] >= min[k] && x[k] < end
+        }),
+        FluidBlock::Mesh(_) => meshes
+            .fluid(e)
+            .is_some_and(|m| mesh::inside(m, x, scene.dim)),
+    })
 }
 
 /// Adds the particles of one wall or body shape to `g.walls`.

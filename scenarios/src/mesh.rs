@@ -7,6 +7,7 @@
 
 mod check;
 mod fill;
+mod grid;
 pub mod make;
 mod mass;
 mod read;

@@ -206,6 +206,20 @@ impl Default for Physics {
 pub enum FluidBlock {
     /// A box of fluid on the dp lattice starting at `min`.
     Box { min: [f64; 3], max: [f64; 3] },
+    /// The inside of a closed mesh (`solid`, no `layers`), on the lattice from the placed
+    /// mesh's lower corner (`crate::mesh`).
+    Mesh(MeshShape),
+}
+
+impl FluidBlock {
+    /// The box the block's lattice starts from and spans (a mesh's as placed; None when its
+    /// file cannot be read, which validation reports).
+    pub fn bounds(&self, dim: u32) -> Option<([f64; 3], [f64; 3])> {
+        match self {
+            FluidBlock::Box { min, max } => Some((*min, *max)),
+            FluidBlock::Mesh(m) => crate::mesh::Placed::of(m, dim).ok().map(|p| (p.min, p.max)),
+        }
+    }
 }
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]

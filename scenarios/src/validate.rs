@@ -58,6 +58,11 @@ pub fn load(path: &std::path::Path) -> Result<Scene, SceneError> {
             crate::mesh::resolve(m, base);
         }
     }
+    for b in scene.fluid.iter_mut() {
+        if let crate::scene::FluidBlock::Mesh(m) = b {
+            crate::mesh::resolve(m, base);
+        }
+    }
     validate(&scene)?;
     Ok(scene)
 }
@@ -233,8 +238,14 @@ fn fluid_and_walls(s: &Scene) -> Result<(), SceneError> {
         });
     }
     for (i, b) in s.fluid.iter().enumerate() {
-        let crate::scene::FluidBlock::Box { min, max } = b;
-        ordered(&format!("fluid[{i}].box"), *min, *max, s.dim)?;
+        match b {
+            crate::scene::FluidBlock::Box { min, max } => {
+                ordered(&format!("fluid[{i}].box"), *min, *max, s.dim)?
+            }
+            crate::scene::FluidBlock::Mesh(m) => {
+                crate::validate_mesh::fluid_region(&format!("fluid[{i}].mesh"), m, s)?
+            }
+        }
     }
     for (i, w) in s.walls.iter().enumerate() {
         wall(&format!("walls[{i}]"), w, s)?;

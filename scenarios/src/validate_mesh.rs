@@ -33,17 +33,30 @@ pub(crate) fn mesh(prefix: &str, m: &MeshShape, s: &Scene) -> Result<(), SceneEr
         allowed: format!("a valid mesh: {why}"),
     };
     let placed = crate::mesh::Placed::of(m, s.dim).map_err(|e| refuse(e.to_string()))?;
-    crate::mesh::check(&placed, s.dim).map_err(refuse)?;
+    let grid = m.path.to_ascii_lowercase().ends_with(".csv");
+    crate::mesh::check(&placed, s.dim, grid).map_err(refuse)?;
     crate::mesh::units_check(&placed, scene_size(s), s.dp, m.scale).map_err(refuse)
+}
+
+/// A fluid region from a mesh: a closed solid, without layers.
+pub(crate) fn fluid_region(prefix: &str, m: &MeshShape, s: &Scene) -> Result<(), SceneError> {
+    if !m.solid || m.layers.is_some() {
+        return Err(SceneError::Range {
+            field: format!("{prefix}.{}", if m.solid { "layers" } else { "solid" }),
+            value: if m.solid { format!("{:?}", m.layers) } else { "false".into() },
+            allowed: "a fluid region is the whole inside of a closed mesh: \"solid\": true and no \"layers\"".into(),
+        });
+    }
+    mesh(prefix, m, s)
 }
 
 /// The largest extent of the scene's fluid blocks and box-shaped walls (m).
 fn scene_size(s: &Scene) -> f64 {
     let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
-    let boxes = s
-        .fluid
-        .iter()
-        .map(|FluidBlock::Box { min, max }| (min, max));
+    let boxes = s.fluid.iter().filter_map(|b| match b {
+        FluidBlock::Box { min, max } => Some((min, max)),
+        FluidBlock::Mesh(_) => None,
+    });
     let walls = s.walls.iter().filter_map(|w| match w {
         Wall::Tank { min, max, .. } | Wall::Box { min, max, .. } => Some((min, max)),
         _ => None,

@@ -26,10 +26,7 @@ fn plane(
     let floor = s
         .fluid
         .iter()
-        .map(|b| {
-            let crate::scene::FluidBlock::Box { min, .. } = b;
-            min[2]
-        })
+        .filter_map(|b| b.bounds(s.dim).map(|(min, _)| min[2]))
         .fold(f64::INFINITY, f64::min);
     range(
         format!("{f}.bed"),

@@ -256,7 +256,8 @@ fn refusal(
     }
 }
 
-/// Checks the fixed walls (which add up where they touch) and each body on its own.
+/// Checks the fixed walls (which add up where they touch) and each body with the walls it may
+/// stand on.
 pub fn check(scene: &Scene, g: &Generated, dp: f64, h: f64) -> Result<(), SceneError> {
     let needed = layers_needed(h, scene.dim as usize, dp);
     let periodic: Vec<(usize, f64, f64)> = scene.domain.as_ref().map_or(vec![], |d| {
@@ -275,7 +276,12 @@ pub fn check(scene: &Scene, g: &Generated, dp: f64, h: f64) -> Result<(), SceneE
         }
     }
     for (b, parts) in g.bodies.iter().enumerate() {
-        let own = Lattice::new(parts, dp, &periodic);
+        // A body standing on a wall (a pile on the bed) has the wall behind its foot.
+        let own = Lattice::of(
+            parts.iter().chain(&g.walls).map(|p| (p.pos, p.ghost)),
+            dp,
+            &periodic,
+        );
         if let Some(t) = thinnest(parts, 0..parts.len(), &own, &fluid, needed) {
             let f = field(&format!("bodies[{b}].shape"), &scene.bodies[b].shape);
             return Err(refusal(f, &parts[t.index], &t, needed, dp, h));

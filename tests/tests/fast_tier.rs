@@ -31,6 +31,8 @@ fast! {
     impact => "dam-break-impact",
     archimedes_2d => "archimedes-2d",
     archimedes_3d => "archimedes-3d",
+    mesh_shapes => "mesh-shapes",
+    beach_shoaling => "beach-shoaling",
     plate_bands => "plate-bands",
     coupled_restart => "coupled-restart",
     floating_2d => "floating-2d",

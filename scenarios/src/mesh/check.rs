@@ -13,7 +13,13 @@ fn at(v: Vector) -> String {
 
 /// Checks the placed mesh of a shape (`solid` as the shape says); the message names the
 /// triangle (its index in the file, from 0) and where it lies.
-pub fn check(m: &Placed, dim: u32) -> Result<(), String> {
+pub fn check(m: &Placed, dim: u32, grid: bool) -> Result<(), String> {
+    if grid && m.solid {
+        return Err(
+            "a height grid is a sheet, not a closed solid: give it \"solid\": false and \"layers\""
+                .into(),
+        );
+    }
     let v = &m.vertices;
     let size = (0..3).map(|k| m.max[k] - m.min[k]).fold(0.0, f64::max);
     for (i, f) in m.faces.iter().enumerate() {

@@ -1,5 +1,5 @@
-//! Mesh files → triangles: STL (binary or ASCII, told apart by `stl_io`) and OBJ (`tobj`,
-//! polygons fanned into triangles). Vertices that coincide exactly are shared, so that the
+//! Mesh files → triangles: STL (binary or ASCII, told apart by `stl_io`), OBJ (`tobj`,
+//! polygons fanned into triangles) and height grids (CSV, [`super::grid`]). Vertices that coincide exactly are shared, so that the
 //! closed-surface check sees each edge once per side.
 
 use super::{MeshError, Triangles};
@@ -13,9 +13,13 @@ pub fn read(path: &Path) -> Result<Triangles, MeshError> {
     let t = match ext.as_deref() {
         Some("stl") => stl(path)?,
         Some("obj") => obj(path)?,
+        Some("csv") => {
+            let text = std::fs::read_to_string(path).map_err(MeshError::Io)?;
+            super::grid::read(&text)?
+        }
         _ => {
             return Err(MeshError::Format(
-                "the file name must end in .stl or .obj".into(),
+                "the file name must end in .stl or .obj (a mesh) or .csv (a height grid)".into(),
             ))
         }
     };

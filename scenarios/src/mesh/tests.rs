@@ -191,7 +191,7 @@ fn a_sphere_mesh_has_a_spheres_mass_properties() {
         layers: None,
     };
     let p = Placed::of(&shape, 3).unwrap();
-    check(&p, 3).unwrap();
+    check(&p, 3, false).unwrap();
     let m = mass_props(&p, rho, 3);
     let mass = rho * 4.0 / 3.0 * std::f64::consts::PI * r.powi(3);
     assert!(
@@ -365,4 +365,47 @@ fn a_relative_path_is_taken_from_the_scene_files_folder() {
         panic!()
     };
     assert_eq!(Path::new(&m.path), d.join("b.stl"));
+}
+
+/// A fluid region from a closed mesh: a sphere of water (r 0.1 m, dp 0.01 m) holds its volume
+/// in particles within 2%, every particle inside it, and a box block given first keeps the
+/// points they share (each point once).
+#[test]
+fn a_mesh_fluid_region_fills_its_inside_once() {
+    let d = dir("fluid");
+    let path = stl(&d, "ball.stl", &sphere([0.5, 0.3, 0.4], 0.1, 4));
+    let scene = |blocks: &str| {
+        format!(
+            r#"{{"format":1,"name":"t","dim":3,"dp":0.01,"end_time":1,"fluid":[{blocks}],
+            "walls":[{{"tank":{{"min":[0,0,0],"max":[1,0.6,1],"layers":4}}}}]}}"#
+        )
+    };
+    let ball = format!(r#"{{"mesh":{{"path":{path:?}}}}}"#);
+    let g = generate(&parse(&scene(&ball)).unwrap(), 0.01).unwrap();
+    let volume = 4.0 / 3.0 * std::f64::consts::PI * 0.1f64.powi(3);
+    let n = g.fluid.len() as f64;
+    assert!((n * 1e-6 / volume - 1.0).abs() < 0.02, "{n} particles");
+    let r =
+        |x: &[f64; 3]| ((x[0] - 0.5).powi(2) + (x[1] - 0.3).powi(2) + (x[2] - 0.4).powi(2)).sqrt();
+    assert!(g.fluid.iter().all(|x| r(x) < 0.1));
+    // Hydrostatic depth from the region's top lattice row.
+    let top = g.fluid.iter().map(|x| x[2]).fold(f64::MIN, f64::max) + 0.005;
+    assert!(g.fluid_top.iter().all(|t| (t - top).abs() < 1e-12));
+
+    let both = format!(r#"{{"box":{{"min":[0.3,0.1,0.2],"max":[0.5,0.5,0.6]}}}},{ball}"#);
+    let g = generate(&parse(&scene(&both)).unwrap(), 0.01).unwrap();
+    let mut keys: Vec<[i64; 3]> = g
+        .fluid
+        .iter()
+        .map(|x| x.map(|v| (v * 1e4).round() as i64))
+        .collect();
+    keys.sort();
+    keys.dedup();
+    assert_eq!(keys.len(), g.fluid.len(), "two particles at one point");
+    let e = parse(&scene(&format!(
+        r#"{{"mesh":{{"path":{path:?},"layers":2}}}}"#
+    )))
+    .unwrap_err()
+    .to_string();
+    assert!(e.contains("fluid[0].mesh.layers"), "{e}");
 }

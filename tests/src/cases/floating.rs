@@ -114,7 +114,9 @@ fn run_2d(tier: Tier) -> CaseReport {
 /// The 3-D scene with its tank `width` square (the box stays in the middle).
 fn box_3d(width: f64) -> Scene {
     let mut s = builtin("floating-box-3d");
-    let FluidBlock::Box { max, .. } = &mut s.fluid[0];
+    let FluidBlock::Box { max, .. } = &mut s.fluid[0] else {
+        unreachable!("the tank's fluid is a box")
+    };
     (max[0], max[1]) = (width, width);
     if let Some(Wall::Tank { max, .. }) = s.walls.first_mut() {
         (max[0], max[1]) = (width, width);

@@ -3,6 +3,7 @@
 //! fast-tier tests and the `validate` suite call the same functions.
 
 mod archimedes;
+mod beach;
 mod body_stability;
 mod coupled_restart;
 mod current;
@@ -14,6 +15,7 @@ mod hinged_cylinder;
 mod impact;
 mod impact_heights;
 mod kleefsman;
+mod mesh_shapes;
 mod open_restart;
 mod open_still;
 mod piston;
@@ -56,6 +58,7 @@ pub fn all() -> Vec<Case> {
         impact::CASE,
         archimedes::CASE_2D,
         archimedes::CASE_3D,
+        mesh_shapes::CASE,
         plate_bands::CASE,
         coupled_restart::CASE,
         floating::CASE_2D,
@@ -68,6 +71,7 @@ pub fn all() -> Vec<Case> {
         waves_regular::CASE_H012,
         waves_regular::CASE_LEVEL,
         waves_focused::CASE,
+        beach::CASE,
         open_still::CASE,
         open_restart::CASE,
         current::CASE,

@@ -72,7 +72,9 @@ pub fn flume(dim: u32, height: f64, dp: f64, until: f64, size: Size) -> scenario
         *h = height;
     }
     s.outlet.as_mut().unwrap().x = end;
-    let FluidBlock::Box { max, .. } = &mut s.fluid[0];
+    let FluidBlock::Box { max, .. } = &mut s.fluid[0] else {
+        unreachable!("the flume's fluid is a box")
+    };
     max[0] = end;
     max[1] = width;
     // The bed must hold the lowest particles' whole support (2h), or water leaks through it:

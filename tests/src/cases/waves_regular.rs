@@ -48,7 +48,9 @@ fn reduced(height: f64, level_control: bool) -> scenarios::scene::Scene {
         *h = height;
     }
     s.outlet.as_mut().unwrap().x = end;
-    let scenarios::scene::FluidBlock::Box { max, .. } = &mut s.fluid[0];
+    let scenarios::scene::FluidBlock::Box { max, .. } = &mut s.fluid[0] else {
+        unreachable!("the flume's fluid is a box")
+    };
     max[0] = end;
     s.damping[0].x0 = 2.8;
     s.damping[0].x1 = end;
