@@ -20,7 +20,13 @@
 //! (the same excess shear that reads wall pressures 40% low, docs/validation.md): at dp 0.01 m
 //! the heights came out 6, 11, 17, 21, 20 and 27% below K_s at h 0.25 … 0.08 m, no better than
 //! at dp 0.02 m (6, 14, 16, 19%); with free slip at dp 0.02 m 3, 5, 5 and 10% below.
-//! Bounds set after measurement, in the tiers' words in `CASE`.
+//!
+//! Full tier, free slip, dp 0.01 m: 4, 6, 9, 8, 6 and 10% below K_s at h 0.25 … 0.08 m (raw
+//! bound 12%, set after measurement). Its flat-bed control loses 1.5–4.7% along the way;
+//! divided by it, 2.4, 4.2, 7.2, 6.9, 2.0 and 5.6% below K_s against the 5% target, which is
+//! the (mesh geometry) and is kept: the full tier reports the case failing at three
+//! depths until the rest of the deficit is found. Fast tier: the raw ratio at the three
+//! deeper gauges within 8%, set after measurement (3, 5, 5%).
 
 use super::{completed, pct, Case};
 use crate::{run_scene_dir, scratch_dir, series, Bound, CaseReport, Check, Tier};
