@@ -16,7 +16,7 @@ pub(crate) fn v3(a: [f64; 3]) -> DVec3 {
 /// Mass, centre and inertia of a uniform solid filling the shape (per metre of width in 2-D,
 /// where only the moment about y matters and the others are set equal to it).
 pub fn solid_mass(shape: &Wall, density: f64, dim: u32) -> MassProps {
-    let (m, com, i) = match shape.clone() {
+    let (m, com, i) = match *shape {
         Wall::Box { min, max, .. } => {
             let w = [max[0] - min[0], max[1] - min[1], max[2] - min[2]];
             let c = [
@@ -55,8 +55,8 @@ pub fn solid_mass(shape: &Wall, density: f64, dim: u32) -> MassProps {
                 )
             }
         }
-        Wall::Mesh(m) => {
-            let placed = crate::mesh::Placed::of(&m, dim).expect("validation read the mesh");
+        Wall::Mesh(ref m) => {
+            let placed = crate::mesh::Placed::of(m, dim).expect("validation read the mesh");
             return crate::mesh::mass_props(&placed, density, dim);
         }
         Wall::Tank { .. } => unreachable!("validation refuses a tank as a body shape"),

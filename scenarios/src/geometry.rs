@@ -31,7 +31,7 @@ fn count(min: f64, max: f64, dp: f64) -> i64 {
     ((max - min) / dp).round().max(0.0) as i64
 }
 
-fn at(min: f64, i: i64, dp: f64) -> f64 {
+pub(crate) fn at(min: f64, i: i64, dp: f64) -> f64 {
     min + (i as f64 + 0.5) * dp
 }
 
@@ -126,9 +126,9 @@ impl Meshes {
     }
 }
 
-/// The lattice points of one fluid block outside every obstacle and every earlier block
-/// (`before`): where blocks overlap, the earlier one fills the overlap and each point is placed
-/// once.
+/// The lattice points of fluid block `bi` (inside its mesh, for a mesh block) outside every
+/// obstacle and every earlier block: where blocks overlap, the earlier one fills the overlap
+/// and each point is placed once.
 fn fluid_block(g: &mut Generated, scene: &Scene, dp: f64, bi: usize, meshes: &Meshes) {
     let b = &scene.fluid[bi];
     let region = meshes.fluid(bi);
@@ -166,16 +166,16 @@ fn fluid_block(g: &mut Generated, scene: &Scene, dp: f64, bi: usize, meshes: &Me
             }
         }
     }
-    // Hydrostatic initial density counts depth from the block's top lattice row.
-    let top = placed
-        .iter()
-        .map(|x| x[2])
-        .fold(f64::NEG_INFINITY, f64::max)
-        + 0.5 * dp;
-    let top = if region.is_some() {
-        top
-    } else {
-        min[2] + n[2] as f64 * dp
+    // Hydrostatic initial density counts depth from the top of the block's highest row.
+    let top = match region {
+        Some(_) => {
+            placed
+                .iter()
+                .map(|x| x[2])
+                .fold(f64::NEG_INFINITY, f64::max)
+                + 0.5 * dp
+        }
+        None => min[2] + n[2] as f64 * dp,
     };
     g.fluid_top.extend(std::iter::repeat_n(top, placed.len()));
     g.fluid.extend(placed);

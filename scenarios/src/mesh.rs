@@ -121,7 +121,7 @@ impl Placed {
             faces
                 .iter()
                 .copied()
-                .filter(|f| normal(&vertices, *f).y.abs() < 0.5)
+                .filter(|f| side_face(&vertices, *f))
                 .collect()
         } else {
             faces.clone()
@@ -154,10 +154,7 @@ impl Placed {
     /// (the outline's area and perimeter). What the memory estimate counts particles from.
     pub fn measure(&self, dim: u32) -> (f64, f64) {
         let v = &self.vertices;
-        let sides = self
-            .faces
-            .iter()
-            .filter(|f| dim == 3 || normal(v, **f).y.abs() < 0.5);
+        let sides = self.faces.iter().filter(|f| dim == 3 || side_face(v, **f));
         let area: f64 = sides
             .map(|f| {
                 let [a, b, c] = f.map(|j| v[j as usize]);
@@ -224,8 +221,13 @@ fn rotation(deg: [f64; 3]) -> parry3d_f64::math::Mat3 {
     Mat3::from_rotation_z(c) * Mat3::from_rotation_y(b) * Mat3::from_rotation_x(a)
 }
 
+/// Whether a face of a 2-D prism is one of its sides (across y), not an end cap.
+pub(crate) fn side_face(v: &[Vector], f: [u32; 3]) -> bool {
+    normal(v, f).y.abs() < 0.5
+}
+
 /// The unit normal of a face (right-handed winding); zero for a degenerate face.
-pub(crate) fn normal(v: &[Vector], f: [u32; 3]) -> Vector {
+fn normal(v: &[Vector], f: [u32; 3]) -> Vector {
     let [a, b, c] = f.map(|i| v[i as usize]);
     (b - a).cross(c - a).normalize_or_zero()
 }

@@ -3,7 +3,7 @@
 //! triangles that share it); for a solid, closed and wound outward; of a size that fits the
 //! scene (a file in millimetres read as metres is 1000× too large).
 
-use super::{normal, Placed};
+use super::Placed;
 use parry3d_f64::math::Vector;
 use std::collections::HashMap;
 
@@ -70,9 +70,6 @@ pub fn check(m: &Placed, dim: u32, grid: bool) -> Result<(), String> {
             "spans y from {:.4} to {:.4} m: a 2-D scene cuts the mesh at y = 0, so it must be a prism across y = 0",
             m.min[1], m.max[1]
         ));
-    }
-    if dim == 2 && m.faces.iter().all(|f| normal(v, *f).y.abs() >= 0.5) {
-        return Err("has no side faces across y: a 2-D scene takes a prism across y".into());
     }
     Ok(())
 }

@@ -5,7 +5,7 @@
 //! which makes edges and corners mirror through the edge or corner point.
 
 use super::Placed;
-use crate::geometry::WallParticle;
+use crate::geometry::{at, WallParticle};
 use rayon::prelude::*;
 
 /// The particles of a mesh shape, in lattice order (z, then y, then x).
@@ -56,10 +56,6 @@ pub fn particles(m: &Placed, dim: u32, dp: f64, layers: Option<u32>) -> Vec<Wall
         })
         .collect();
     per_level.into_iter().flatten().collect()
-}
-
-fn at(min: f64, i: i64, dp: f64) -> f64 {
-    min + (i as f64 + 0.5) * dp
 }
 
 /// True where `x` lies inside a solid mesh or behind a sheet (no fluid is placed there).
