@@ -114,10 +114,14 @@ pub fn report(b: &Built, threads: usize) -> String {
 fn meshes(b: &Built) -> String {
     let walls = b.scene.walls.iter().enumerate();
     let walls = walls.map(|(i, w)| (format!("walls[{i}]"), w, b.wall_counts[i]));
+    let walls = walls.map(|(what, w, n)| (what, w, n, None));
     let bodies = b.scene.bodies.iter().zip(&b.bodies);
-    let bodies = bodies.map(|(body, p)| (format!("body {}", body.name), &body.shape, p.len()));
+    let bodies = bodies.map(|(body, p)| {
+        let contact = body.contact.map(|c| c.pieces);
+        (format!("body {}", body.name), &body.shape, p.len(), contact)
+    });
     let mut s = String::new();
-    for (what, w, n) in walls.chain(bodies) {
+    for (what, w, n, contact) in walls.chain(bodies) {
         let crate::scene::Wall::Mesh(m) = w else {
             continue;
         };
@@ -139,6 +143,11 @@ fn meshes(b: &Built) -> String {
             p.min[2],
             p.max[2]
         );
+        if let Some(c) =
+            contact.and_then(|mode| crate::contact::mesh_body_pieces(m, &b.scene, mode))
+        {
+            s += &format!("  touches walls and bodies through {}\n", c.describe());
+        }
     }
     s
 }

@@ -7,7 +7,7 @@
 //! particles one dp apart, as the fluid's are.
 
 use crate::bodies::v3;
-use crate::scene::{Scene, Wall};
+use crate::scene::{ContactPieces, Scene, Wall};
 use mbd::math::{DVec3, Pose};
 use mbd::{BodyId, ContactMaterial, ContactShape, ContactSpec, GraphBuilder, MbdError};
 
@@ -27,7 +27,7 @@ pub(crate) fn add(scene: &Scene, g: &mut GraphBuilder, ids: &[BodyId]) -> Result
             friction: c.friction,
             restitution: c.restitution,
         };
-        for (shape, pose) in pieces(&b.shape, scene, true) {
+        for (shape, pose) in pieces(&b.shape, scene, Some(c.pieces)) {
             g.add_collider(
                 id,
                 ContactSpec {
@@ -39,7 +39,7 @@ pub(crate) fn add(scene: &Scene, g: &mut GraphBuilder, ids: &[BodyId]) -> Result
         }
     }
     for w in &scene.walls {
-        for (shape, pose) in pieces(w, scene, false) {
+        for (shape, pose) in pieces(w, scene, None) {
             g.add_obstacle(ContactSpec {
                 shape,
                 pose,
@@ -66,37 +66,25 @@ fn cuboid(lo: [f64; 3], hi: [f64; 3], dim: u32) -> (ContactShape, Pose) {
 
 /// The contact shapes of a wall or body shape: a box or cylinder as one solid (its surface
 /// where the fluid meets it), a tank as the slabs outside its inner faces, a mesh as its
-/// triangles (a wall) or their convex hull (a body, `body`).
-fn pieces(w: &Wall, scene: &Scene, body: bool) -> Vec<(ContactShape, Pose)> {
+/// triangles (a wall) or, for a body (`body` gives how), convex pieces of it.
+fn pieces(w: &Wall, scene: &Scene, body: Option<ContactPieces>) -> Vec<(ContactShape, Pose)> {
     let dim = scene.dim;
     match *w {
         Wall::Mesh(ref m) => {
             let Ok(p) = crate::mesh::Placed::of(m, dim) else {
                 return vec![];
             };
-            // A 2-D prism spans the same width across y as the other 2-D shapes.
-            let (y0, y1) = (p.min[1], p.max[1]);
-            let vertices: Vec<DVec3> = p
-                .vertices
-                .iter()
-                .map(|v| {
-                    if dim == 2 {
-                        let y = HALF_WIDTH_2D * (2.0 * (v.y - y0) / (y1 - y0) - 1.0);
-                        DVec3::new(v.x, y, v.z)
-                    } else {
-                        *v
-                    }
-                })
-                .collect();
-            let shape = if body {
-                ContactShape::ConvexHull { points: vertices }
-            } else {
-                ContactShape::TriMesh {
+            let vertices = contact_vertices(&p, dim);
+            let Some(mode) = body else {
+                let shape = ContactShape::TriMesh {
                     vertices,
                     faces: p.faces.clone(),
-                }
+                };
+                return vec![(shape, Pose::IDENTITY)];
             };
-            vec![(shape, Pose::IDENTITY)]
+            let convex = crate::mesh::convex::pieces(&vertices, &p.faces, p.solid, mode);
+            let hull = |points| (ContactShape::ConvexHull { points }, Pose::IDENTITY);
+            convex.hulls.into_iter().map(hull).collect()
         }
         Wall::Box { min, max, .. } => vec![cuboid(min, max, dim)],
         Wall::Cylinder {
@@ -125,6 +113,36 @@ fn pieces(w: &Wall, scene: &Scene, body: bool) -> Vec<(ContactShape, Pose)> {
             min, max, open_top, ..
         } => tank(min, max, open_top, scene),
     }
+}
+
+/// The convex pieces a mesh body with contact touches with (what `spindrift check` lists).
+pub(crate) fn mesh_body_pieces(
+    m: &crate::scene::MeshShape,
+    scene: &Scene,
+    mode: ContactPieces,
+) -> Option<crate::mesh::convex::ConvexPieces> {
+    let p = crate::mesh::Placed::of(m, scene.dim).ok()?;
+    let vertices = contact_vertices(&p, scene.dim);
+    Some(crate::mesh::convex::pieces(
+        &vertices, &p.faces, p.solid, mode,
+    ))
+}
+
+/// A placed mesh's vertices for contact: a 2-D prism spans the same width across y as the
+/// other 2-D shapes.
+fn contact_vertices(p: &crate::mesh::Placed, dim: u32) -> Vec<DVec3> {
+    let (y0, y1) = (p.min[1], p.max[1]);
+    p.vertices
+        .iter()
+        .map(|v| {
+            if dim == 2 {
+                let y = HALF_WIDTH_2D * (2.0 * (v.y - y0) / (y1 - y0) - 1.0);
+                DVec3::new(v.x, y, v.z)
+            } else {
+                *v
+            }
+        })
+        .collect()
 }
 
 /// A tank's bed, sides (none across a periodic axis) and lid (unless open) as slabs outside

@@ -6,6 +6,7 @@
 //! the path, its size and its modification time).
 
 mod check;
+pub mod convex;
 mod fill;
 mod grid;
 pub mod make;

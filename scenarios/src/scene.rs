@@ -463,6 +463,28 @@ pub struct Contact {
     /// Ratio of separation to approach speed in a normal impact, 0 to 1.
     #[serde(default)]
     pub restitution: f64,
+    /// For a mesh body: the convex shapes it touches with.
+    #[serde(default, skip_serializing_if = "ContactPieces::is_auto")]
+    pub pieces: ContactPieces,
+}
+
+/// The convex shapes a mesh body touches with (rapier's solver touches convex shapes).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ContactPieces {
+    /// Its convex hull where that holds at most 2% more volume than the mesh, else `decompose`.
+    #[default]
+    Auto,
+    /// Its convex hull: a hollow or notch touches as if filled.
+    Hull,
+    /// Convex parts by V-HACD, each a collider of the body.
+    Decompose,
+}
+
+impl ContactPieces {
+    fn is_auto(&self) -> bool {
+        *self == ContactPieces::Auto
+    }
 }
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]

@@ -1,6 +1,6 @@
 //! Range checks of the `bodies` and `coupling` blocks.
 
-use crate::scene::{BodyMass, Joint, Scene, Wall};
+use crate::scene::{Body, BodyMass, ContactPieces, Joint, Scene, Wall};
 use crate::validate::{finite3, range, wall, SceneError};
 
 /// At most this many bands: each is a column of the body's band file.
@@ -81,9 +81,23 @@ pub(crate) fn bodies(s: &Scene) -> Result<(), SceneError> {
                 (0.0..=1.0).contains(&c.restitution),
                 "0 (no bounce) to 1 (elastic)",
             )?;
+            contact_pieces(&at, b, c.pieces)?;
         }
     }
     coupling(&s.coupling)
+}
+
+/// `pieces` other than `auto` is a choice only a closed mesh has.
+fn contact_pieces(at: &str, b: &Body, pieces: ContactPieces) -> Result<(), SceneError> {
+    let closed_mesh = matches!(&b.shape, Wall::Mesh(m) if m.solid);
+    if pieces == ContactPieces::Auto || closed_mesh {
+        return Ok(());
+    }
+    Err(SceneError::Range {
+        field: format!("{at}.contact.pieces"),
+        value: format!("{pieces:?}").to_lowercase(),
+        allowed: "\"auto\" for a box, a cylinder or a mesh sheet (they touch with their own shape or hull); \"hull\" or \"decompose\" only for a solid mesh".into(),
+    })
 }
 
 fn mass(at: &str, m: &BodyMass) -> Result<(), SceneError> {

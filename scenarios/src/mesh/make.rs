@@ -6,33 +6,58 @@ use super::Triangles;
 use std::f64::consts::PI;
 use std::io::Write;
 
+/// A box's faces as its corners (bit 0: x, 1: y, 2: z at max), counter-clockwise seen from
+/// outside, with the axis and side each faces.
+const QUADS: [([usize; 4], usize, i32); 6] = [
+    ([0, 2, 3, 1], 2, -1),
+    ([4, 5, 7, 6], 2, 1),
+    ([0, 1, 5, 4], 1, -1),
+    ([2, 6, 7, 3], 1, 1),
+    ([0, 4, 6, 2], 0, -1),
+    ([1, 3, 7, 5], 0, 1),
+];
+
+/// The corner `i` (bits as in [`QUADS`]) of the box [min, max].
+fn corner(min: [f64; 3], max: [f64; 3], i: usize) -> [f64; 3] {
+    std::array::from_fn(|k| if i & (1 << k) == 0 { min[k] } else { max[k] })
+}
+
 /// The box [min, max], two triangles a face.
 pub fn cuboid(min: [f64; 3], max: [f64; 3]) -> Triangles {
-    let v = |i: usize| {
-        [
-            if i & 1 == 0 { min[0] } else { max[0] },
-            if i & 2 == 0 { min[1] } else { max[1] },
-            if i & 4 == 0 { min[2] } else { max[2] },
-        ]
-    };
-    // Each face's corners counter-clockwise seen from outside.
-    let quads = [
-        [0, 2, 3, 1], // -z
-        [4, 5, 7, 6], // +z
-        [0, 1, 5, 4], // -y
-        [2, 6, 7, 3], // +y
-        [0, 4, 6, 2], // -x
-        [1, 3, 7, 5], // +x
-    ];
     let mut t = Triangles {
-        vertices: (0..8).map(v).collect(),
+        vertices: (0..8).map(|i| corner(min, max, i)).collect(),
         faces: vec![],
     };
-    for q in quads {
-        t.faces.push([q[0], q[1], q[2]]);
-        t.faces.push([q[0], q[2], q[3]]);
+    for (q, _, _) in QUADS {
+        t.faces.push([q[0], q[1], q[2]].map(|i| i as u32));
+        t.faces.push([q[0], q[2], q[3]].map(|i| i as u32));
     }
     t
+}
+
+/// The solid made of cubes of side `size` at the integer cells `cells` from `origin`: the
+/// faces between a filled and an empty cell, so any blocky shape (an L, a U, a stair) is one
+/// closed surface. Cells that touch only along an edge make that edge non-manifold.
+pub fn cells(origin: [f64; 3], size: f64, cells: &[[i32; 3]]) -> Triangles {
+    let filled: std::collections::HashSet<[i32; 3]> = cells.iter().copied().collect();
+    let mut t = Triangles::default();
+    for c in cells {
+        // Each corner from its integer index, so neighbours' shared corners are equal bits.
+        let min: [f64; 3] = std::array::from_fn(|k| origin[k] + c[k] as f64 * size);
+        let max: [f64; 3] = std::array::from_fn(|k| origin[k] + (c[k] + 1) as f64 * size);
+        for (q, axis, side) in QUADS {
+            let mut n = *c;
+            n[axis] += side;
+            if filled.contains(&n) {
+                continue;
+            }
+            let base = t.vertices.len() as u32;
+            t.vertices.extend(q.map(|i| corner(min, max, i)));
+            t.faces.push([base, base + 1, base + 2]);
+            t.faces.push([base, base + 2, base + 3]);
+        }
+    }
+    t.merged()
 }
 
 /// A solid of revolution about the z axis through (cx, cy): `profile` lists (radius, z) from

@@ -409,3 +409,115 @@ fn a_mesh_fluid_region_fills_its_inside_once() {
     .to_string();
     assert!(e.contains("fluid[0].mesh.layers"), "{e}");
 }
+
+/// A table-like U upside down (0.3 m wide, legs 0.15 m tall, 0.2 m apart) dropped over a post
+/// 0.1 m tall: through its convex hull it lands on the post; through its V-HACD pieces, which
+/// `auto` picks because the hull holds twice the table's volume, its legs reach the floor on
+/// either side of the post. A box mesh keeps its hull under `auto`.
+#[test]
+fn a_concave_body_touches_through_its_convex_pieces() {
+    use mbd::math::DVec3;
+    use mbd::{BodyGraph, BodySpec, Free, GraphConfig};
+    let d = dir("table");
+    let mut cells = vec![];
+    for i in 0..6 {
+        for j in 0..6 {
+            cells.push([i, j, 3]);
+            if i == 0 || i == 5 {
+                cells.extend((0..3).map(|k| [i, j, k]));
+            }
+        }
+    }
+    let table = stl(
+        &d,
+        "table.stl",
+        &super::make::cells([-0.15, -0.15, 0.15], 0.05, &cells),
+    );
+    let cube = stl(
+        &d,
+        "cube.stl",
+        &cuboid([-0.1, -0.1, 0.15], [0.1, 0.1, 0.35]),
+    );
+    let drop = |path: &str, pieces: &str| {
+        let scene = parse(&format!(
+            r#"{{"format":1,"name":"t","dim":3,"dp":0.02,"end_time":1,
+            "fluid":[{{"box":{{"min":[-1,-1,0],"max":[-0.9,-0.9,0.1]}}}}],
+            "walls":[{{"tank":{{"min":[-1,-1,0],"max":[1,1,1],"layers":3}}}},
+                     {{"box":{{"min":[-0.05,-0.05,0],"max":[0.05,0.05,0.1]}}}}],
+            "bodies":[{{"name":"b","shape":{{"mesh":{{"path":"{path}"}}}},"mass":{{"density":500}},
+                        "joint":{{"free":{{}}}},"contact":{{"friction":0.5{pieces}}}}}]}}"#
+        ))
+        .unwrap();
+        let m = match &scene.bodies[0].shape {
+            crate::scene::Wall::Mesh(m) => m,
+            _ => unreachable!(),
+        };
+        let mode = scene.bodies[0].contact.unwrap().pieces;
+        let convex = crate::contact::mesh_body_pieces(m, &scene, mode).unwrap();
+        let mut g = BodyGraph::builder(GraphConfig {
+            gravity: DVec3::new(0.0, 0.0, -9.81),
+            ..GraphConfig::default()
+        });
+        let mass = crate::bodies::mass_props(&scene.bodies[0], 3);
+        let id = g.add_body(BodySpec::new("b", mass)).unwrap();
+        g.add(Free::new("b.free", id)).unwrap();
+        crate::contact::add(&scene, &mut g, &[id]).unwrap();
+        let mut g = g.build();
+        let z0 = g.body_state(id).com.z;
+        for _ in 0..1500 {
+            g.step(1e-3).unwrap();
+        }
+        let s = g.body_state(id);
+        (z0 - s.com.z, s.linvel.length(), convex)
+    };
+    let (fall, v, hull) = drop(&table, r#","pieces":"hull""#);
+    println!(
+        "table through its hull: falls {fall:.4} m, {}",
+        hull.describe()
+    );
+    assert!(
+        (fall - 0.05).abs() < 3e-3,
+        "through its hull it rests on the post: fell {fall}"
+    );
+    assert!(v < 1e-2, "still moving at {v} m/s");
+    assert!(
+        (hull.hull_excess - 1.0).abs() < 1e-6,
+        "hull excess {}",
+        hull.hull_excess
+    );
+    let (fall, v, pieces) = drop(&table, "");
+    println!(
+        "table through its pieces: falls {fall:.4} m, {}",
+        pieces.describe()
+    );
+    assert!(pieces.decomposed(), "auto decomposes the table");
+    assert!(
+        (pieces.volume_ratio - 1.0).abs() < 0.1,
+        "pieces hold {}",
+        pieces.volume_ratio
+    );
+    assert!(
+        (fall - 0.15).abs() < 3e-3,
+        "its legs reach the floor: fell {fall}"
+    );
+    assert!(v < 1e-2, "still moving at {v} m/s");
+    let (_, _, box_pieces) = drop(&cube, "");
+    assert!(!box_pieces.decomposed() && box_pieces.hull_excess.abs() < 1e-9);
+    let err = parse(
+        &tank_scene(
+            3,
+            r#"{"box":{"min":[0.4,0.2,0.3],"max":[0.6,0.4,0.5]}}"#,
+            true,
+        )
+        .replace(
+            r#""joint":"fixed""#,
+            r#""joint":"fixed","contact":{"pieces":"decompose"}"#,
+        ),
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(
+        err.contains("bodies[0].contact.pieces") && err.contains("solid mesh"),
+        "{err}"
+    );
+}
