@@ -150,8 +150,91 @@ pub(crate) fn velocity_at(
     Some([u?, v?, w?])
 }
 
+/// Neighbours gathered before their kernel values are evaluated together.
+const BLOCK: usize = 64;
+
+/// A block of one node's fluid neighbours: their indices, offsets r, r² and densities in, the
+/// volumes and kernel values out.
+struct Near {
+    n: usize,
+    j: [u32; BLOCK],
+    r: [[f64; 3]; BLOCK],
+    r2: [f64; BLOCK],
+    rho: [f64; BLOCK],
+    vol: [f64; BLOCK],
+    w: [f64; BLOCK],
+    f: [f64; BLOCK],
+}
+
+impl Near {
+    fn new() -> Self {
+        Near {
+            n: 0,
+            j: [0; BLOCK],
+            r: [[0.0; 3]; BLOCK],
+            r2: [0.0; BLOCK],
+            rho: [0.0; BLOCK],
+            vol: [0.0; BLOCK],
+            w: [0.0; BLOCK],
+            f: [0.0; BLOCK],
+        }
+    }
+
+    /// Evaluates the block's kernel values and volumes, then hands each neighbour to `each`
+    /// in the order it was gathered.
+    fn flush(
+        &mut self,
+        k: &Wendland,
+        mass: f64,
+        avx2: bool,
+        each: &mut impl FnMut(usize, f64, f64, f64, [f64; 3]),
+    ) {
+        #[cfg(target_arch = "x86_64")]
+        if avx2 {
+            // SAFETY: `avx2` comes from `lanes::has_avx2`, which asked the CPU.
+            unsafe { self.evaluate_avx2(k, mass) };
+        } else {
+            self.evaluate(k, mass);
+        }
+        #[cfg(not(target_arch = "x86_64"))]
+        {
+            let _ = avx2;
+            self.evaluate(k, mass);
+        }
+        for i in 0..self.n {
+            each(
+                self.j[i] as usize,
+                self.vol[i],
+                self.w[i],
+                self.f[i],
+                self.r[i],
+            );
+        }
+        self.n = 0;
+    }
+
+    /// The square roots and divisions of the whole block in vector instructions: one at a
+    /// time they held the scalar loop up (each result waited on before the next began). IEEE
+    /// square root, division and unfused products give the same bits in any width.
+    #[inline(always)]
+    fn evaluate(&mut self, k: &Wendland, mass: f64) {
+        for i in 0..BLOCK {
+            let (w, f) = k.w_and_f(self.r2[i].sqrt() / k.h);
+            self.w[i] = w;
+            self.f[i] = f;
+            self.vol[i] = mass / self.rho[i];
+        }
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn evaluate_avx2(&mut self, k: &Wendland, mass: f64) {
+        self.evaluate(k, mass)
+    }
+}
+
 /// Calls `each(j, V_j, W, F, r)` for every fluid particle j within the kernel support of
-/// `xg` (r = x_j − xg, periodic images included; ∇W = F r).
+/// `xg` (r = x_j − xg, periodic images included; ∇W = F r), in index order.
 fn for_fluid_near(
     k: &Wendland,
     mass: f64,
@@ -160,6 +243,8 @@ fn for_fluid_near(
     xg: [f64; 3],
     mut each: impl FnMut(usize, f64, f64, f64, [f64; 3]),
 ) {
+    let avx2 = crate::lanes::has_avx2();
+    let mut near = Near::new();
     grid.for_each_range(grid.cell_of_point(xg), |range, s| {
         // Rows of wall or buffer particles only (a bed, a body's interior) hold no neighbour.
         if !grid.has_fluid(range.start, range.end) {
@@ -176,13 +261,23 @@ fn for_fluid_near(
                 xj[2] + s[2] - xg[2],
             ];
             let r2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
+            // Branches, unlike the pair loop's filter: the rows run in cell order, so the
+            // kind and distance tests are well predicted (a branch-free push measured slower).
             if r2 >= k.support2 {
                 continue;
             }
-            let rd = r2.sqrt();
-            each(j, mass / p.rho[j] as f64, k.w(rd), k.f(rd), r);
+            let i = near.n;
+            near.j[i] = j as u32;
+            near.r[i] = r;
+            near.r2[i] = r2;
+            near.rho[i] = p.rho[j] as f64;
+            near.n += 1;
+            if near.n == BLOCK {
+                near.flush(k, mass, avx2, &mut each);
+            }
         }
     });
+    near.flush(k, mass, avx2, &mut each);
 }
 
 /// Solves the leading n×n system by Gaussian elimination with partial pivoting on a copy;

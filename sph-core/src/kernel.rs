@@ -52,6 +52,17 @@ impl Wendland {
         self.grad_factor * t * t * t
     }
 
+    /// (W, F) together at q = r/h inside the support (q < 2): the same bits as `w` and `f`.
+    #[inline]
+    pub fn w_and_f(&self, q: f64) -> (f64, f64) {
+        let t = 1.0 - 0.5 * q;
+        let t2 = t * t;
+        (
+            self.alpha * t2 * t2 * (2.0 * q + 1.0),
+            self.grad_factor * t * t * t,
+        )
+    }
+
     /// Single-precision pair: (W, F) at r, for the hot loops.
     #[inline(always)]
     pub fn w_f32(alpha: f32, q: f32) -> f32 {
