@@ -10,7 +10,14 @@
 //! may differ from the CPU's in the last bits (Vulkan allows 2.5 ulp for a division) and its
 //! compiler may fuse multiply–adds, so each particle's result is bounded against the size of
 //! its terms: the pair count must be equal, the acceleration within 1e-5 of Σ|terms| ≈
-//! |ace − g| + |g|, dρ/dt within 1e-5 of its own size plus ρ0 · 1e-3 s⁻¹.
+//! |ace − g| + |g|, dρ/dt within 1e-5 of its own size plus ρ0 · 1e-3 s⁻¹ (2e-4 on GL).
+//!
+//! GL is looser on dρ/dt: GLSL lets a division go through a reciprocal and lets a·b + c be
+//! fused (which of these llvmpipe's GL does is not known here), and the continuity and
+//! diffusion terms of a stirred particle cancel to a sum much smaller than they are, so
+//! their last bits show. Measured on Mesa's llvmpipe: dρ/dt within 8.3e-5 of its
+//! scale in 2-D and 4.9e-6 in 3-D on GL, within 0 (the same bits) on Vulkan; the acceleration
+//! within 5.0e-6 on both.
 
 mod common;
 
@@ -79,6 +86,11 @@ fn compare(dev: &Device, name: &str, dp: f64) {
     dev.queue.submit([enc.finish()]);
     let got: Vec<f32> = buffer::read_back(dev, &out, n * DERIV_WORDS).unwrap();
 
+    let drho_tol = if dev.info.backend == wgpu::Backend::Gl {
+        2e-4
+    } else {
+        1e-5
+    };
     let g = model.g_abs();
     let rho0 = model.rho0();
     let (mut worst_a, mut worst_d, mut fluid, mut walls) = (0.0f64, 0.0f64, 0, 0);
@@ -93,7 +105,7 @@ fn compare(dev: &Device, name: &str, dp: f64) {
             let scale = (c.drho as f64).abs() + rho0 * 1e-3;
             worst_d = worst_d.max(dd / scale);
             assert!(
-                dd <= 1e-5 * scale,
+                dd <= drho_tol * scale,
                 "{name}: wall {i} drho {} vs {}",
                 d[3],
                 c.drho
@@ -121,7 +133,7 @@ fn compare(dev: &Device, name: &str, dp: f64) {
         let scale = (c.drho as f64).abs() + rho0 * 1e-3;
         worst_d = worst_d.max(dd / scale);
         assert!(
-            dd <= 1e-5 * scale,
+            dd <= drho_tol * scale,
             "{name}: particle {i} drho {} vs {}",
             d[3],
             c.drho
