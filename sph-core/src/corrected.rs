@@ -245,7 +245,7 @@ fn for_fluid_near(
 ) {
     let avx2 = crate::lanes::has_avx2();
     let mut near = Near::new();
-    grid.for_each_range(grid.cell_of_point(xg), |range, s| {
+    grid.for_each_range_near(xg, k.support2, |range, s| {
         // Rows of wall or buffer particles only (a bed, a body's interior) hold no neighbour.
         if !grid.has_fluid(range.start, range.end) {
             return;

@@ -236,12 +236,68 @@ impl Grid {
     /// a neighbour b in `range` is seen at `x_b + shift` (shift is non-zero across a periodic
     /// side).
     #[inline]
-    pub fn for_each_range(&self, c: [i32; 3], mut f: impl FnMut(Range<usize>, [f64; 3])) {
+    pub fn for_each_range(&self, c: [i32; 3], f: impl FnMut(Range<usize>, [f64; 3])) {
+        self.visit(c, None, f)
+    }
+
+    /// The candidates of the point `x` within `reach` (squared: `reach2`, at most the
+    /// kernel support's): `for_each_range` of its cell without the rows and row ends whose
+    /// cells lie wholly farther than `reach` from `x`, the rest in the same order. A ghost
+    /// node or a gauge has no cell-mates to share one list with, so its search is trimmed to
+    /// the point: in 3-D about a third of the 5×5×5 cells drop out.
+    #[inline]
+    pub fn for_each_range_near(
+        &self,
+        x: [f64; 3],
+        reach2: f64,
+        f: impl FnMut(Range<usize>, [f64; 3]),
+    ) {
+        self.visit(self.cell_of_point(x), Some((x, reach2)), f)
+    }
+
+    /// The squared distance along axis k from `x` to the slab of cell i (i unwrapped, so a
+    /// periodic image is measured where it is seen).
+    #[inline(always)]
+    fn gap2(&self, k: usize, i: i32, x: f64) -> f64 {
+        let lo = self.origin[k] + i as f64 * self.cell[k];
+        let d = (lo - x).max(x - (lo + self.cell[k])).max(0.0);
+        d * d
+    }
+
+    #[inline(always)]
+    fn visit(
+        &self,
+        c: [i32; 3],
+        near: Option<([f64; 3], f64)>,
+        mut f: impl FnMut(Range<usize>, [f64; 3]),
+    ) {
         let [nx, ny, nz] = self.n;
         let (z0, z1) = ((c[2] - REACH).max(0), (c[2] + REACH).min(nz - 1));
         let (dy0, dy1) = if ny == 1 { (0, 0) } else { (-REACH, REACH) };
+        // A cell is left out only when it is farther than the reach by a margin far above
+        // the round-off of binning, so no candidate within reach is lost (one at the reach
+        // itself has W = F = 0 and adds nothing).
+        let near = near.map(|(x, reach2)| (x, reach2 * (1.0 + 1e-9)));
         for z in z0..=z1 {
             for dy in dy0..=dy1 {
+                let (mut x0, mut x1) = (c[0] - REACH, c[0] + REACH);
+                if let Some((x, limit)) = near {
+                    let gy = if ny == 1 {
+                        0.0
+                    } else {
+                        self.gap2(1, c[1] + dy, x[1])
+                    };
+                    let row = self.gap2(2, z, x[2]) + gy;
+                    while x0 <= x1 && row + self.gap2(0, x0, x[0]) >= limit {
+                        x0 += 1;
+                    }
+                    while x1 >= x0 && row + self.gap2(0, x1, x[0]) >= limit {
+                        x1 -= 1;
+                    }
+                    if x0 > x1 {
+                        continue;
+                    }
+                }
                 let mut y = c[1] + dy;
                 let mut shift = [0.0f64; 3];
                 // A periodic axis narrower than the search window (fewer than 2·REACH + 1
@@ -265,7 +321,7 @@ impl Grid {
                     let b = self.start[self.index([x1, y, z]) + 1] as usize;
                     a..b
                 };
-                let (x0, x1) = (c[0] - REACH, c[0] + REACH);
+                // Cells x0..=x1 unwrapped; a trimmed row may lie wholly on one side.
                 if self.periodic[0] {
                     // The row wraps: up to two contiguous pieces, the wrapped one shifted.
                     let mut left = shift;
@@ -273,14 +329,15 @@ impl Grid {
                     let mut right = shift;
                     right[0] = self.extent[0];
                     if x0 < 0 {
-                        f(row(x0 + nx, nx - 1), left);
+                        f(row(x0 + nx, x1.min(-1) + nx), left);
                     }
                     if x1 >= nx {
-                        f(row(0, x1 - nx), right);
+                        f(row(x0.max(nx) - nx, x1 - nx), right);
                     }
-                    f(row(x0.max(0), x1.min(nx - 1)), shift);
-                } else {
-                    f(row(x0.max(0), x1.min(nx - 1)), shift);
+                }
+                let (a, b) = (x0.max(0), x1.min(nx - 1));
+                if a <= b {
+                    f(row(a, b), shift);
                 }
             }
         }
@@ -426,6 +483,69 @@ mod tests {
                 brute.sort();
                 assert_eq!(found, brute, "particle {a}, periodic {periodic:?}");
             }
+        }
+    }
+
+    /// The search trimmed to a point keeps every candidate within the support that the cell's
+    /// search finds, in the same order, for points inside the domain, on cell faces and
+    /// outside it, across wide and narrow periodic axes, in 2-D and 3-D; and it visits fewer.
+    #[test]
+    fn the_search_near_a_point_keeps_every_neighbour_in_order() {
+        let mut seed = 777u64;
+        let mut rnd = move || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for (dim, periodic, max) in [
+            (Dim::Three, [false, false], [1.0, 0.7, 0.5]),
+            (Dim::Three, [true, true], [1.0, 0.7, 0.5]),
+            (Dim::Three, [true, true], [0.21, 0.22, 0.5]),
+            (Dim::Two, [true, false], [1.0, 0.0, 0.5]),
+            (Dim::Two, [false, false], [0.23, 0.0, 0.5]),
+        ] {
+            let mut m = model(dim, periodic);
+            m.domain.max = max;
+            let mut p = Particles::default();
+            for i in 0..800 {
+                let x = [rnd() * max[0], rnd() * max[1], rnd() * max[2]];
+                p.push(x, [0.0; 3], 1000.0, Kind::Fluid, i);
+            }
+            let mut g = Grid::new(&m);
+            g.sort(&mut p);
+            let r2max = 4.0 * m.h * m.h;
+            let (mut all, mut trimmed) = (0usize, 0usize);
+            for q in 0..400 {
+                // Some points off the domain and some on cell faces.
+                let mut x = [0.0; 3];
+                for k in 0..3 {
+                    x[k] = (rnd() * 1.2 - 0.1) * max[k];
+                    if q % 5 == 0 {
+                        x[k] = g.origin[k] + (x[k] * g.inv_cell[k]).round() * g.cell[k];
+                    }
+                }
+                let within = |cands: &mut Vec<(usize, u64)>, r: Range<usize>, s: [f64; 3]| {
+                    for b in r {
+                        let d: f64 = (0..3).map(|k| (p.pos[b][k] + s[k] - x[k]).powi(2)).sum();
+                        if d < r2max {
+                            cands.push((b, s.map(f64::to_bits)[0] ^ s[1].to_bits()));
+                        }
+                    }
+                };
+                let (mut full, mut near) = (vec![], vec![]);
+                g.for_each_range(g.cell_of_point(x), |r, s| {
+                    all += r.len();
+                    within(&mut full, r, s)
+                });
+                g.for_each_range_near(x, r2max, |r, s| {
+                    trimmed += r.len();
+                    within(&mut near, r, s)
+                });
+                assert_eq!(near, full, "point {x:?}, {dim:?}, periodic {periodic:?}");
+            }
+            println!("{dim:?}, periodic {periodic:?}: {trimmed} of {all} candidates visited");
+            assert!(trimmed < all, "{trimmed} of {all} candidates");
         }
     }
 }
