@@ -113,8 +113,7 @@ pub fn report(b: &Built, threads: usize) -> String {
 /// One line per mesh shape: its file, triangles, particles and layers.
 fn meshes(b: &Built) -> String {
     let walls = b.scene.walls.iter().enumerate();
-    let walls = walls.map(|(i, w)| (format!("walls[{i}]"), w, b.wall_counts[i]));
-    let walls = walls.map(|(what, w, n)| (what, w, n, None));
+    let walls = walls.map(|(i, w)| (format!("walls[{i}]"), w, b.wall_counts[i], None));
     let bodies = b.scene.bodies.iter().zip(&b.bodies);
     let bodies = bodies.map(|(body, p)| {
         let contact = body.contact.map(|c| c.pieces);

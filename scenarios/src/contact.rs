@@ -71,20 +71,19 @@ fn pieces(w: &Wall, scene: &Scene, body: Option<ContactPieces>) -> Vec<(ContactS
     let dim = scene.dim;
     match *w {
         Wall::Mesh(ref m) => {
+            if let Some(mode) = body {
+                let hull = |points| (ContactShape::ConvexHull { points }, Pose::IDENTITY);
+                let convex = mesh_body_pieces(m, scene, mode);
+                return convex.map_or(vec![], |c| c.hulls.into_iter().map(hull).collect());
+            }
             let Ok(p) = crate::mesh::Placed::of(m, dim) else {
                 return vec![];
             };
-            let vertices = contact_vertices(&p, dim);
-            let Some(mode) = body else {
-                let shape = ContactShape::TriMesh {
-                    vertices,
-                    faces: p.faces.clone(),
-                };
-                return vec![(shape, Pose::IDENTITY)];
+            let shape = ContactShape::TriMesh {
+                vertices: contact_vertices(&p, dim),
+                faces: p.faces,
             };
-            let convex = crate::mesh::convex::pieces(&vertices, &p.faces, p.solid, mode);
-            let hull = |points| (ContactShape::ConvexHull { points }, Pose::IDENTITY);
-            convex.hulls.into_iter().map(hull).collect()
+            vec![(shape, Pose::IDENTITY)]
         }
         Wall::Box { min, max, .. } => vec![cuboid(min, max, dim)],
         Wall::Cylinder {
@@ -115,7 +114,8 @@ fn pieces(w: &Wall, scene: &Scene, body: Option<ContactPieces>) -> Vec<(ContactS
     }
 }
 
-/// The convex pieces a mesh body with contact touches with (what `spindrift check` lists).
+/// The convex pieces a mesh body with contact touches with (the colliders, and what
+/// `spindrift check` lists).
 pub(crate) fn mesh_body_pieces(
     m: &crate::scene::MeshShape,
     scene: &Scene,

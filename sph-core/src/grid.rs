@@ -244,7 +244,7 @@ impl Grid {
     /// kernel support's): `for_each_range` of its cell without the rows and row ends whose
     /// cells lie wholly farther than `reach` from `x`, the rest in the same order. A ghost
     /// node or a gauge has no cell-mates to share one list with, so its search is trimmed to
-    /// the point: in 3-D about a third of the 5×5×5 cells drop out.
+    /// the point: in 3-D about two fifths of the candidates drop out.
     #[inline]
     pub fn for_each_range_near(
         &self,
@@ -525,11 +525,11 @@ mod tests {
                         x[k] = g.origin[k] + (x[k] * g.inv_cell[k]).round() * g.cell[k];
                     }
                 }
-                let within = |cands: &mut Vec<(usize, u64)>, r: Range<usize>, s: [f64; 3]| {
+                let within = |cands: &mut Vec<(usize, [u64; 2])>, r: Range<usize>, s: [f64; 3]| {
                     for b in r {
                         let d: f64 = (0..3).map(|k| (p.pos[b][k] + s[k] - x[k]).powi(2)).sum();
                         if d < r2max {
-                            cands.push((b, s.map(f64::to_bits)[0] ^ s[1].to_bits()));
+                            cands.push((b, [s[0].to_bits(), s[1].to_bits()]));
                         }
                     }
                 };

@@ -36,9 +36,7 @@ impl Wendland {
         if q >= 2.0 {
             return 0.0;
         }
-        let t = 1.0 - 0.5 * q;
-        let t2 = t * t;
-        self.alpha * t2 * t2 * (2.0 * q + 1.0)
+        self.w_and_f(q).0
     }
 
     /// F(q) such that ∇_a W = F r_ab (F ≤ 0).
@@ -48,11 +46,10 @@ impl Wendland {
         if q >= 2.0 {
             return 0.0;
         }
-        let t = 1.0 - 0.5 * q;
-        self.grad_factor * t * t * t
+        self.w_and_f(q).1
     }
 
-    /// (W, F) together at q = r/h inside the support (q < 2): the same bits as `w` and `f`.
+    /// (W, F) together at q = r/h inside the support (q < 2); `w` and `f` take their parts.
     #[inline]
     pub fn w_and_f(&self, q: f64) -> (f64, f64) {
         let t = 1.0 - 0.5 * q;

@@ -78,17 +78,13 @@ pub fn pieces(
             ContactPieces::Decompose => true,
             ContactPieces::Auto => hull_excess > HULL_EXCESS_LIMIT,
         };
-    let hull = ConvexPieces {
+    let hull = || ConvexPieces {
         hulls: vec![vertices.to_vec()],
         hull_excess,
-        volume_ratio: if volume > 0.0 {
-            whole_hull / volume
-        } else {
-            1.0
-        },
+        volume_ratio: 1.0 + hull_excess,
     };
     if !decompose {
-        return hull;
+        return hull();
     }
     let params = VHACDParameters {
         resolution: RESOLUTION,
@@ -102,7 +98,7 @@ pub fn pieces(
         .filter(|p| p.len() >= 4 && hull_volume(p) > 0.0)
         .collect();
     if hulls.is_empty() {
-        return hull;
+        return hull();
     }
     let total: f64 = hulls.iter().map(|p| hull_volume(p)).sum();
     ConvexPieces {
