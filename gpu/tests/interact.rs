@@ -48,8 +48,10 @@ fn compare(dev: &Device, name: &str, dp: f64) {
     let press: Vec<f32> = p.rho.iter().map(|&r| model.eos.pressure_f32(r)).collect();
     let mut packed = vec![];
     sph_core::interact::pack(model, &p, &press, &mut packed);
+    let mut cols = sph_core::columns::Columns::default();
+    cols.fill(model, &p, &press, &[]);
     let mut cpu = vec![];
-    sph_core::interact::interact_reference(model, &grid, &packed, &[], &mut cpu);
+    sph_core::interact::interact_reference(model, &grid, &cols, &mut cpu);
 
     let words: Vec<f32> = packed
         .iter()

@@ -39,8 +39,16 @@ impl GraphBuilder {
                 "pose is not finite or its rotation is not unit".into(),
             ));
         }
+        let planar = if self.core.config.planar {
+            LockedAxes::TRANSLATION_LOCKED_Y
+                | LockedAxes::ROTATION_LOCKED_X
+                | LockedAxes::ROTATION_LOCKED_Z
+        } else {
+            LockedAxes::empty()
+        };
         let rb = RigidBodyBuilder::dynamic()
             .pose(spec.pose)
+            .locked_axes(planar)
             .additional_mass_properties(spec.mass.to_rapier())
             // A coupled body must answer every load: a sleeping one ignores small ones.
             .can_sleep(false)

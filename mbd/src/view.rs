@@ -4,7 +4,7 @@ use crate::body::BodyId;
 use crate::data::{BodyEntry, SubstepStart};
 use crate::energy::Energy;
 use crate::mass::MassProps;
-use crate::math::DVec3;
+use crate::math::{DMat3, DVec3};
 use crate::state::BodyState;
 use crate::world::World;
 use crate::wrench::Wrench;
@@ -109,12 +109,22 @@ impl<'a> GraphView<'a> {
         for b in self.bodies {
             let rb = &self.world.bodies[b.handle];
             if rb.is_dynamic() {
-                e.kinetic += rb.kinetic_energy();
+                e.kinetic += kinetic_energy(rb, &b.mass);
                 e.gravity -= rb.mass() * self.gravity.dot(rb.center_of_mass());
             }
         }
         e
     }
+}
+
+/// ½ m v² + ½ ω·(R I Rᵀ ω) from the body's own mass properties. Rapier's `kinetic_energy`
+/// inverts its effective inverse inertia, which a locked rotation (a planar body) makes
+/// singular, and would give NaN.
+fn kinetic_energy(rb: &RigidBody, m: &MassProps) -> f64 {
+    let r = DMat3::from_quat(*rb.rotation());
+    let w = rb.angvel();
+    let iw = r * (m.inertia.tensor() * (r.transpose() * w));
+    0.5 * m.mass * rb.linvel().length_squared() + 0.5 * w.dot(iw)
 }
 
 pub(crate) fn body_state(rb: &RigidBody) -> BodyState {

@@ -87,6 +87,7 @@ pub fn coupler(built: &Built) -> Result<Option<Coupler>, SceneError> {
     let config = GraphConfig {
         gravity: v3(built.model.gravity),
         substeps: scene.coupling.substeps as usize,
+        planar: scene.dim == 2,
     };
     let mut g = BodyGraph::builder(config);
     let mut attachments = vec![];

@@ -137,6 +137,11 @@ fn a_floating_box_pushed_to_the_wall_stops_there() {
     };
     let r = run_scene(&floating(true), 0.6, "push");
     assert!(r.instability.is_none(), "{:?}", r.instability);
+    // A 2-D body stays in the plane exactly: rapier's round-off must not start an out-of-plane
+    // drift, which the fluid (all of it in the plane) would amplify step by step.
+    let rec = &r.bodies.iter().find(|b| b.0 == "box").expect("body").1;
+    let off = rec.iter().map(|x| x.com.y.abs()).fold(0.0, f64::max);
+    assert_eq!(off, 0.0, "the 2-D box left the plane by {off} m");
     let face = furthest_face(&r, "box");
     println!("with contact: the face reached x = {face:.5} m (the wall at 0.6 m)");
     assert!(

@@ -5,14 +5,16 @@
 //! works, with and without a no-slip wall velocity.
 //!
 //! The loop's baseline build (SSE2), what a CPU without AVX2 runs, gives the same bits as the
-//! AVX2 build. Both loops evaluate each pair with the same f32 operations; the lanes add them in another
-//! order (eight running sums, then a fixed tree). Bounds: the pair counts and the viscous dt
-//! term (a maximum, exact in any order) identical; the acceleration within 1e-5 of its terms'
-//! size |a − g| + |g| and dρ/dt within 1e-5 of its RMS over the fluid (f32 round-off of sums
-//! of 30–300 terms in another order; a particle's own dρ/dt can be a near-cancellation of
-//! terms 10⁴ times larger, so its own size is no scale for the round-off).
+//! AVX2 build. Both loops evaluate each pair with the same f32 operations; the lanes add them in
+//! another order (eight running sums, then a fixed tree). Bounds: the pair counts and the
+//! viscous dt term (a maximum, exact in any order) identical; the acceleration within 1e-5 of
+//! its terms' size |a − g| + |g|, dρ/dt within 1e-5 of its RMS over the fluid, a DBC wall's
+//! within 1e-5 of its RMS over the walls (f32 round-off of sums of 30–300 terms in another
+//! order; a particle's own dρ/dt can be a near-cancellation of terms 10⁴ times larger, so its
+//! own size is no scale for the round-off).
 
-use sph_core::interact::{interact, interact_baseline, interact_reference, pack};
+use sph_core::columns::Columns;
+use sph_core::interact::{interact, interact_baseline, interact_reference};
 use sph_core::{Grid, Kind};
 
 fn compare(name: &str, dp: f64) {
@@ -36,17 +38,17 @@ fn compare(name: &str, dp: f64) {
     let mut grid = Grid::new(model);
     grid.sort(&mut p);
     let press: Vec<f32> = p.rho.iter().map(|&r| model.eos.pressure_f32(r)).collect();
-    let mut pk = vec![];
-    pack(model, &p, &press, &mut pk);
     let no_slip: Vec<[f32; 3]> = (0..p.len())
         .map(|_| [rnd() as f32, rnd() as f32, rnd() as f32])
         .collect();
     let g = model.g_abs();
     for (walls, visc) in [("walls' own velocity", &[][..]), ("no-slip", &no_slip[..])] {
+        let mut cols = Columns::default();
+        cols.fill(model, &p, &press, visc);
         let (mut lanes, mut baseline, mut reference) = (vec![], vec![], vec![]);
-        interact(model, &grid, &pk, visc, &mut lanes);
-        interact_baseline(model, &grid, &pk, visc, &mut baseline);
-        interact_reference(model, &grid, &pk, visc, &mut reference);
+        interact(model, &grid, &cols, &mut lanes);
+        interact_baseline(model, &grid, &cols, &mut baseline);
+        interact_reference(model, &grid, &cols, &mut reference);
         assert!(
             lanes == baseline,
             "{name}: the baseline build gives other bits"
@@ -57,7 +59,12 @@ fn compare(name: &str, dp: f64) {
             .map(|i| (reference[i].drho as f64).powi(2))
             .collect();
         let rms = (sq.iter().sum::<f64>() / sq.len() as f64).sqrt();
-        let (mut worst_a, mut worst_d, mut fluid) = (0.0f64, 0.0f64, 0);
+        let wall_sq: Vec<f64> = (0..p.len())
+            .filter(|&i| !fluid_of(i))
+            .map(|i| (reference[i].drho as f64).powi(2))
+            .collect();
+        let wall_rms = (wall_sq.iter().sum::<f64>() / wall_sq.len().max(1) as f64).sqrt();
+        let (mut worst_a, mut worst_d, mut worst_w, mut fluid) = (0.0f64, 0.0f64, 0.0f64, 0);
         for (i, (l, r)) in lanes.iter().zip(&reference).enumerate() {
             assert_eq!(l.pairs, r.pairs, "{name}: particle {i} pairs");
             assert_eq!(
@@ -66,7 +73,14 @@ fn compare(name: &str, dp: f64) {
                 "{name}: particle {i} visc"
             );
             if !fluid_of(i) {
-                assert_eq!(l, r, "{name}: boundary particle {i}");
+                // DBC walls sum their fluid neighbours in lanes too; mDBC walls and bodies
+                // take the reference's loop.
+                assert_eq!(l.ace, r.ace, "{name}: boundary particle {i}");
+                assert_eq!(l.exchange, r.exchange, "{name}: boundary particle {i}");
+                if l.drho != r.drho {
+                    let dd = (l.drho as f64 - r.drho as f64).abs();
+                    worst_w = worst_w.max(dd / wall_rms);
+                }
                 continue;
             }
             fluid += 1;
@@ -85,11 +99,13 @@ fn compare(name: &str, dp: f64) {
         }
         println!(
             "{name} ({walls}): {fluid} fluid particles, acceleration within {worst_a:.1e}, \
-             dρ/dt within {worst_d:.1e} of their scales; {} and baseline identical",
+             dρ/dt within {worst_d:.1e} of their scales, walls' dρ/dt within {worst_w:.1e}; \
+             {} and baseline identical",
             sph_core::lanes::isa()
         );
         assert!(worst_a <= 1e-5, "{name}: acceleration {worst_a:.2e}");
         assert!(worst_d <= 1e-5, "{name}: dρ/dt {worst_d:.2e}");
+        assert!(worst_w <= 1e-5, "{name}: walls' dρ/dt {worst_w:.2e}");
     }
 }
 
@@ -99,4 +115,6 @@ fn the_lanes_match_the_one_pair_loop() {
     compare("waves-regular-2d", 0.05);
     compare("bench-3d", 0.03);
     compare("kleefsman-3d", 0.05);
+    compare("floating-box-2d", 0.02);
+    compare("floating-box-3d", 0.04);
 }

@@ -3,6 +3,7 @@
 //! its neighbours (no atomics, no scatter), so the loop is deterministic for any thread count
 //! and maps one-to-one onto a GPU kernel.
 
+use crate::columns::{Columns, BODY, FLUID};
 use crate::eos::Eos;
 use crate::grid::{Grid, Ranges};
 use crate::model::{Diffusion, Model, WallTreatment};
@@ -95,20 +96,6 @@ impl PairConsts {
         }
     }
 
-    /// [`PairConsts::hydrostatic`] with both forms evaluated and one selected (the same value,
-    /// with no branch in a loop the compiler vectorises).
-    #[inline(always)]
-    pub(crate) fn hydrostatic_select(&self, rho0: f32, dz: f32) -> f32 {
-        let lin = self.hyd_lin * dz;
-        let x = self.hyd_x * dz;
-        let series = rho0 * x * (self.hyd_inv_gamma + x * (self.hyd_c2 + x * self.hyd_c3));
-        if self.hyd_x == 0.0 {
-            lin
-        } else {
-            series
-        }
-    }
-
     /// ρ^H_b − ρ^H_a for Δz = z_a − z_b.
     #[inline(always)]
     fn hydrostatic(&self, rho0: f32, dz: f32) -> f32 {
@@ -121,11 +108,11 @@ impl PairConsts {
     }
 }
 
-/// What the pair loop reads of a neighbour, packed into one 44-byte record so a neighbour
-/// costs one cache line at most: position relative to the domain origin in f32 (the
-/// integration keeps f64; relative to the origin, f32 resolves 0.5 µm in a 6 m flume, 4e-5 of
-/// the paper's dp), velocity, density, P/ρ, 1/ρ, volume m/ρ and whether it is fluid; with
-/// P/ρ and 1/ρ the pressure term (P_a + P_b)/(ρ_a ρ_b) needs no division per pair.
+/// What the device backend's pair kernel reads of a neighbour, packed into one 44-byte record so
+/// a neighbour costs one cache line at most: the same fields as the CPU's [`Columns`] (position
+/// relative to the domain origin in f32, velocity, density, P/ρ, 1/ρ, volume m/ρ and whether it
+/// is fluid), one record per particle. The device backend packs its own; this is its
+/// reference.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 #[repr(C)]
 pub struct Packed {
@@ -138,9 +125,6 @@ pub struct Packed {
     /// The particle's [`Kind`] as a number (0 fluid; buffers pack as fluid).
     pub kind: u32,
 }
-
-pub(crate) const FLUID: u32 = Kind::Fluid as u32;
-const BODY: u32 = Kind::Body as u32;
 
 /// Fills `out` from the particles and their pressures.
 pub fn pack(model: &Model, p: &Particles, press: &[f32], out: &mut Vec<Packed>) {
@@ -166,7 +150,7 @@ pub fn pack(model: &Model, p: &Particles, press: &[f32], out: &mut Vec<Packed>) 
                 vol: mass / r,
                 // Open-boundary buffers are fluid to their neighbours (diffusion, viscosity).
                 kind: match p.kind[i] {
-                    Kind::Buffer => FLUID,
+                    Kind::Buffer => FLUID as u32,
                     k => k as u32,
                 },
             };
@@ -174,44 +158,26 @@ pub fn pack(model: &Model, p: &Particles, press: &[f32], out: &mut Vec<Packed>) 
 }
 
 /// Computes the derivatives of every particle into `out` (resized to the particle count)
-/// from the packed neighbour data. `wall_visc` is the wall velocity the viscous term sees
-/// (no-slip mDBC), indexed like the particles, or empty when walls show their own velocity.
+/// from the neighbour data (with the wall velocity the viscous term sees, no-slip mDBC, where
+/// the columns hold one).
 ///
 /// A body particle gets the acceleration its fluid neighbours exert on it (pressure and
 /// viscosity, no gravity): m·a summed over a body is the fluid force on it. Each pair term is
 /// the negative of the fluid particle's, so the force balances the fluid's momentum change.
-pub fn interact(
-    model: &Model,
-    grid: &Grid,
-    pk: &[Packed],
-    wall_visc: &[[f32; 3]],
-    out: &mut Vec<Deriv>,
-) {
-    interact_with(model, grid, (pk, wall_visc), out, Loop::Lanes);
+pub fn interact(model: &Model, grid: &Grid, cols: &Columns, out: &mut Vec<Deriv>) {
+    interact_with(model, grid, cols, out, Loop::Lanes);
 }
 
 /// [`interact`] with the fluid's pairs one at a time in neighbour order: the reference the
 /// eight-lane loop ([`crate::lanes`]) is checked against, within f32 round-off.
-pub fn interact_reference(
-    model: &Model,
-    grid: &Grid,
-    pk: &[Packed],
-    wall_visc: &[[f32; 3]],
-    out: &mut Vec<Deriv>,
-) {
-    interact_with(model, grid, (pk, wall_visc), out, Loop::OneAtATime);
+pub fn interact_reference(model: &Model, grid: &Grid, cols: &Columns, out: &mut Vec<Deriv>) {
+    interact_with(model, grid, cols, out, Loop::OneAtATime);
 }
 
 /// [`interact`] on the baseline instruction set (SSE2 on x86-64) even where the CPU has AVX2:
 /// what a CPU without AVX2 runs, the same bits.
-pub fn interact_baseline(
-    model: &Model,
-    grid: &Grid,
-    pk: &[Packed],
-    wall_visc: &[[f32; 3]],
-    out: &mut Vec<Deriv>,
-) {
-    interact_with(model, grid, (pk, wall_visc), out, Loop::LanesBaseline);
+pub fn interact_baseline(model: &Model, grid: &Grid, cols: &Columns, out: &mut Vec<Deriv>) {
+    interact_with(model, grid, cols, out, Loop::LanesBaseline);
 }
 
 #[derive(Clone, Copy, PartialEq)]
@@ -221,28 +187,18 @@ enum Loop {
     OneAtATime,
 }
 
-fn interact_with(
-    model: &Model,
-    grid: &Grid,
-    (pk, wall_visc): (&[Packed], &[[f32; 3]]),
-    out: &mut Vec<Deriv>,
-    how: Loop,
-) {
+fn interact_with(model: &Model, grid: &Grid, cols: &Columns, out: &mut Vec<Deriv>, how: Loop) {
     let avx2 = how == Loop::Lanes && crate::lanes::has_avx2();
     let c = PairConsts::new(model);
     let rho0 = model.rho0() as f32;
-    out.resize(pk.len(), Deriv::default());
-    // Particles of one cell share its neighbour ranges: each job keeps the last cell's list
-    // (and the eight-lane loop's scratch).
+    out.resize(cols.len(), Deriv::default());
+    // Particles of one cell share its neighbour ranges: each job keeps the last cell's list.
     out.par_iter_mut()
         .enumerate()
         .with_min_len(256)
         .for_each_init(
-            || {
-                let block = Box::<crate::lanes::Block>::default();
-                (u32::MAX, Box::<Ranges>::default(), block)
-            },
-            |(last, ranges, block), (a, d)| {
+            || (u32::MAX, Box::<Ranges>::default()),
+            |(last, ranges), (a, d)| {
                 let cell = grid.cell_of[a];
                 if cell != *last {
                     grid.fill_ranges(grid.coords(cell), ranges);
@@ -254,15 +210,17 @@ fn interact_with(
                         .iter()
                         .any(|r| grid.has_fluid(r.0 as usize, r.1 as usize))
                 };
-                *d = match pk[a].kind {
+                *d = match cols.kind[a] {
                     FLUID if how != Loop::OneAtATime => {
-                        let r = &**ranges;
-                        crate::lanes::fluid_sum(avx2, &c, rho0, pk, r, wall_visc, a, block)
+                        crate::lanes::fluid_sum(avx2, &c, rho0, cols, ranges, a)
                     }
-                    FLUID => pair_sum::<false>(&c, rho0, pk, ranges, wall_visc, a),
-                    BODY if near_fluid() => pair_sum::<true>(&c, rho0, pk, ranges, wall_visc, a),
+                    FLUID => pair_sum::<false>(&c, rho0, cols, ranges, a),
+                    BODY if near_fluid() => pair_sum::<true>(&c, rho0, cols, ranges, a),
                     BODY => Deriv::default(),
-                    _ if c.dbc && near_fluid() => dbc_wall(&c, pk, ranges, a),
+                    _ if c.dbc && near_fluid() && how != Loop::OneAtATime => {
+                        crate::lanes::dbc_wall_sum(avx2, &c, cols, ranges, a)
+                    }
+                    _ if c.dbc && near_fluid() => dbc_wall(&c, cols, ranges, a),
                     _ => Deriv::default(),
                 };
             },
@@ -274,21 +232,22 @@ fn shift32(s: [f64; 3]) -> [f32; 3] {
     [s[0] as f32, s[1] as f32, s[2] as f32]
 }
 
-/// Puts the indices of `pk[start..stop]` closer than 2h to `o` into `hits`; returns how
+/// Puts the indices of candidates `start..stop` closer than 2h to `o` into `hits`; returns how
 /// many. Branch-free: a hit-or-miss branch per candidate is unpredictable (a third to a half
 /// hit) and its mispredictions cost more than the arithmetic.
 #[inline(always)]
 fn within_support(
     c: &PairConsts,
-    pk: &[Packed],
+    cols: &Columns,
     start: usize,
     stop: usize,
     o: [f32; 3],
     hits: &mut [u32; HITS],
 ) -> usize {
     let mut n = 0usize;
-    for (j, pb) in pk[start..stop].iter().enumerate() {
-        let (rx, ry, rz) = (o[0] - pb.x[0], o[1] - pb.x[1], o[2] - pb.x[2]);
+    for j in 0..stop - start {
+        let b = start + j;
+        let (rx, ry, rz) = (o[0] - cols.x[b], o[1] - cols.y[b], o[2] - cols.z[b]);
         let r2 = rx * rx + ry * ry + rz * rz;
         hits[n] = (start + j) as u32;
         n += (r2 < c.support2) as usize;
@@ -310,18 +269,13 @@ fn relative(va: [f32; 3], vb: [f32; 3], r: [f32; 3]) -> (f32, f32, f32, f32) {
 fn pair_sum<const BODY: bool>(
     c: &PairConsts,
     rho0: f32,
-    pk: &[Packed],
+    cols: &Columns,
     ranges: &Ranges,
-    wall_visc: &[[f32; 3]],
     a: usize,
 ) -> Deriv {
-    let pa = pk[a];
-    let (xa, va, rhoa) = (pa.x, pa.v, pa.rho);
-    let va_visc = if BODY && !wall_visc.is_empty() {
-        wall_visc[a]
-    } else {
-        va
-    };
+    let (xa, va, rhoa) = (cols.pos(a), cols.vel(a), cols.rho[a]);
+    let (p_ra, inv_rhoa) = (cols.p_r[a], cols.inv_rho[a]);
+    let va_visc = if BODY { cols.visc_vel(a) } else { va };
     let mut acc = [0.0f32; 3];
     let mut drho_v = 0.0f32;
     let mut drho_d = 0.0f32;
@@ -338,23 +292,23 @@ fn pair_sum<const BODY: bool>(
         while chunk < end {
             let stop = end.min(chunk + HITS);
             let mut hits = [0u32; HITS];
-            let n = within_support(c, pk, chunk, stop, [ox, oy, oz], &mut hits);
+            let n = within_support(c, cols, chunk, stop, [ox, oy, oz], &mut hits);
             chunk = stop;
             for &b in &hits[..n] {
                 let b = b as usize;
-                let pb = &pk[b];
-                let fluid_b = pb.kind == FLUID;
+                let fluid_b = cols.kind[b] == FLUID;
                 if BODY && !fluid_b {
                     continue;
                 }
-                let (rx, ry, rz) = (ox - pb.x[0], oy - pb.x[1], oz - pb.x[2]);
+                let xb = cols.pos(b);
+                let (rx, ry, rz) = (ox - xb[0], oy - xb[1], oz - xb[2]);
                 let r2 = rx * rx + ry * ry + rz * rz;
                 // The particle itself (r = 0) adds nothing to any sum; it is not a pair.
                 pairs += (r2 > 0.0) as u32;
                 let q = r2.sqrt() * c.inv_h;
                 let f = crate::kernel::Wendland::f_f32(c.grad, q);
-                let vb = pb.v;
-                let rhob = pb.rho;
+                let vb = cols.vel(b);
+                let rhob = cols.rho[b];
                 let (vx, vy, vz) = (va[0] - vb[0], va[1] - vb[1], va[2] - vb[2]);
                 let slip = [vx, vy, vz];
                 let vr = vx * rx + vy * ry + vz * rz;
@@ -362,22 +316,22 @@ fn pair_sum<const BODY: bool>(
                 // velocity it sees.
                 let slip_r = vr;
                 // Continuity: ρ_a Σ V_b v_ab·∇W, with ∇W = F r.
-                drho_v += pb.vol * vr * f;
+                drho_v += cols.vol[b] * vr * f;
                 let inv_r2e = 1.0 / (r2 + c.eta2);
                 if !BODY && c.diff != 0.0 && fluid_b {
                     let mut drho = rhob - rhoa;
                     if c.fourtakas {
                         drho -= c.hydrostatic(rho0, rz);
                     }
-                    drho_d += pb.vol * drho * f * r2 * inv_r2e;
+                    drho_d += cols.vol[b] * drho * f * r2 * inv_r2e;
                 }
                 // Momentum: pressure plus Monaghan's artificial viscosity on approach.
                 let (vx, vy, vz, vr) = if BODY {
                     relative(va_visc, vb, [rx, ry, rz])
-                } else if fluid_b || wall_visc.is_empty() {
+                } else if fluid_b || !cols.has_wall_velocity() {
                     (vx, vy, vz, vr)
                 } else {
-                    relative(va, wall_visc[b], [rx, ry, rz])
+                    relative(va, cols.visc_vel(b), [rx, ry, rz])
                 };
                 let mu = c.h * vr * inv_r2e;
                 let pi = if vr < 0.0 {
@@ -387,7 +341,7 @@ fn pair_sum<const BODY: bool>(
                 };
                 visc = visc.max(mu.abs());
                 // (P_a + P_b)/(ρ_a ρ_b), the DualSPHysics form of PHYSICS.md.
-                let prs = pa.p_r * pb.inv_rho + pb.p_r * pa.inv_rho;
+                let prs = p_ra * cols.inv_rho[b] + cols.p_r[b] * inv_rhoa;
                 let scal = -c.mass * (prs + pi) * f;
                 acc[0] += scal * rx;
                 acc[1] += scal * ry;
@@ -419,20 +373,20 @@ fn pair_sum<const BODY: bool>(
 
 /// DBC: a wall particle's density follows continuity over its fluid neighbours.
 #[inline(always)]
-fn dbc_wall(c: &PairConsts, pk: &[Packed], ranges: &Ranges, a: usize) -> Deriv {
-    let pa = pk[a];
-    let (xa, va) = (pa.x, pa.v);
+fn dbc_wall(c: &PairConsts, cols: &Columns, ranges: &Ranges, a: usize) -> Deriv {
+    let (xa, va) = (cols.pos(a), cols.vel(a));
     let mut drho = 0.0f32;
     let mut visc = 0.0f32;
     let mut pairs = 0u32;
     for &(start, end, s) in ranges.as_slice() {
         let s = shift32(s);
         let (ox, oy, oz) = (xa[0] - s[0], xa[1] - s[1], xa[2] - s[2]);
-        for pb in &pk[start as usize..end as usize] {
-            if pb.kind != FLUID {
+        for b in start as usize..end as usize {
+            if cols.kind[b] != FLUID {
                 continue;
             }
-            let (rx, ry, rz) = (ox - pb.x[0], oy - pb.x[1], oz - pb.x[2]);
+            let xb = cols.pos(b);
+            let (rx, ry, rz) = (ox - xb[0], oy - xb[1], oz - xb[2]);
             let r2 = rx * rx + ry * ry + rz * rz;
             if r2 >= c.support2 || r2 < 1e-18 {
                 continue;
@@ -440,15 +394,15 @@ fn dbc_wall(c: &PairConsts, pk: &[Packed], ranges: &Ranges, a: usize) -> Deriv {
             pairs += 1;
             let q = r2.sqrt() * c.inv_h;
             let f = crate::kernel::Wendland::f_f32(c.grad, q);
-            let vb = pb.v;
+            let vb = cols.vel(b);
             let vr = (va[0] - vb[0]) * rx + (va[1] - vb[1]) * ry + (va[2] - vb[2]) * rz;
-            drho += pb.vol * vr * f;
+            drho += cols.vol[b] * vr * f;
             visc = visc.max((c.h * vr / (r2 + c.eta2)).abs());
         }
     }
     Deriv {
         ace: [0.0; 3],
-        drho: pa.rho * drho,
+        drho: cols.rho[a] * drho,
         visc,
         pairs,
         exchange: 0.0,

@@ -1,23 +1,31 @@
-//! The fluid particles' pair sums eight pairs at a time, the hot loop of every run.
+//! The fluid particles' pair sums eight candidates at a time, the hot loop of every run.
 //!
-//! Each particle's neighbours within 2h are copied field by field into a block (structure of
-//! arrays), and the pair terms of a block are evaluated lane by lane over fixed-size arrays,
-//! which the compiler turns into SIMD instructions: 8-wide AVX2 where the CPU has it (chosen at
-//! run time, [`isa`]), two 4-wide SSE2 halves on any other x86-64, whatever vectors the target
-//! has elsewhere. Lane l sums the block's pairs l, l + 8, …, and the lanes are added in a fixed
-//! order at the end. Nothing is fused or reassociated, so the AVX2 and the baseline builds give
-//! the same bits (scenarios/tests/pair_lanes.rs checks it), and any thread count does too;
-//! against the one-pair-at-a-time loop ([`crate::interact::interact_reference`]) the sums
-//! differ by their order only, f32 round-off.
+//! A cell range of candidates is a run of consecutive particles in the grid's order, and the
+//! neighbour data are held field by field ([`Columns`]), so eight candidates are read with one
+//! vector load per field. Their offsets and distances are computed lane by lane; a group with no
+//! candidate within 2h is passed over, and in the others the pair terms of every lane are
+//! evaluated with the lanes beyond 2h (or past the range's end) masked to add exactly zero. Lane
+//! l sums the candidates l, l + 8, … of each range, and the lanes are added in a fixed order at
+//! the end. There is no filter and no copy into a block: a quarter of the candidates of a
+//! particle's 5 × 5 × 5 cells lie within 2h in 3-D, half in 2-D, and loading and evaluating a
+//! lane cost less than picking the neighbours out did (3.6× in 3-D, measured).
+//!
+//! The lanes are [`crate::v8`]'s: AVX instructions in the build chosen at run time where the
+//! CPU has AVX2 ([`isa`]), an eight-element loop per operation on any other CPU (the compiler
+//! vectorises what it can; written as plain loops throughout, the AVX2 build came out scalar
+//! or in 4-wide pieces). Nothing is fused or reassociated, so the two builds give the same bits
+//! (scenarios/tests/pair_lanes.rs checks it), and any thread count does too; against the
+//! one-pair-at-a-time loop ([`crate::interact::interact_reference`]) the sums differ by their
+//! order only, f32 round-off.
 
+use crate::columns::Columns;
 use crate::grid::Ranges;
-use crate::interact::{Deriv, Packed, PairConsts, FLUID};
+use crate::interact::{Deriv, PairConsts};
 
-const LANES: usize = 8;
-/// Neighbours gathered before a block is evaluated (a multiple of [`LANES`]).
-const BLOCK: usize = 64;
-const CHUNKS: usize = BLOCK / LANES;
-type Lanes = [f32; LANES];
+use crate::v8::{Lane, LANES, V8};
+
+/// Lane l's index.
+const IOTA: [f32; LANES] = [0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0];
 
 /// The instruction set the pair sums run on, for the bench's report.
 pub fn isa() -> &'static str {
@@ -46,64 +54,89 @@ pub fn has_avx2() -> bool {
     }
 }
 
-/// A fluid particle's pair sums (see [`crate::interact::interact`]), its block evaluated on
-/// the AVX2 build where `avx2` (from [`has_avx2`]); `block` is scratch kept by the caller.
+/// A fluid particle's pair sums (see [`crate::interact::interact`]), on the AVX2 build where
+/// `avx2` (from [`has_avx2`]).
 #[inline(always)]
-#[allow(clippy::too_many_arguments)]
 pub fn fluid_sum(
     avx2: bool,
     c: &PairConsts,
     rho0: f32,
-    pk: &[Packed],
+    cols: &Columns,
     ranges: &Ranges,
-    wall_visc: &[[f32; 3]],
     a: usize,
-    block: &mut Block,
 ) -> Deriv {
-    let args = (c, rho0, pk, ranges, wall_visc, a);
+    let args = (c, rho0, cols, ranges, a);
     match (c.diff != 0.0, c.fourtakas, c.four_nu != 0.0) {
-        (false, _, false) => sum::<false, false, false>(avx2, args, block),
-        (false, _, true) => sum::<false, false, true>(avx2, args, block),
-        (true, false, false) => sum::<true, false, false>(avx2, args, block),
-        (true, false, true) => sum::<true, false, true>(avx2, args, block),
-        (true, true, false) => sum::<true, true, false>(avx2, args, block),
-        (true, true, true) => sum::<true, true, true>(avx2, args, block),
+        (false, _, false) => build::<false, false, false>(avx2, args),
+        (false, _, true) => build::<false, false, true>(avx2, args),
+        (true, false, false) => build::<true, false, false>(avx2, args),
+        (true, false, true) => build::<true, false, true>(avx2, args),
+        (true, true, false) => build::<true, true, false>(avx2, args),
+        (true, true, true) => build::<true, true, true>(avx2, args),
     }
 }
 
-/// The neighbours of one particle, field by field: offset r = x_a − x_b, r², the neighbour's
-/// velocity, the velocity its viscous term sees (a no-slip wall's mirrored one), its density,
-/// P/ρ, 1/ρ, volume, and 1 for fluid (0 for walls). Kept per thread between particles.
-pub struct Block {
-    n: usize,
-    /// Candidates within 2h, by index, from the branch-free filter.
-    hits: [u32; BLOCK],
-    rx: [Lanes; CHUNKS],
-    ry: [Lanes; CHUNKS],
-    rz: [Lanes; CHUNKS],
-    r2: [Lanes; CHUNKS],
-    vx: [Lanes; CHUNKS],
-    vy: [Lanes; CHUNKS],
-    vz: [Lanes; CHUNKS],
-    wx: [Lanes; CHUNKS],
-    wy: [Lanes; CHUNKS],
-    wz: [Lanes; CHUNKS],
-    rho: [Lanes; CHUNKS],
-    p_r: [Lanes; CHUNKS],
-    inv_rho: [Lanes; CHUNKS],
-    vol: [Lanes; CHUNKS],
-    fluid: [Lanes; CHUNKS],
+type Args<'a> = (&'a PairConsts, f32, &'a Columns, &'a Ranges, usize);
+
+/// [`sum`] on the AVX2 or the baseline build, with or without no-slip wall velocities.
+#[inline(always)]
+fn build<const DIFFUSE: bool, const FOURTAKAS: bool, const LAMINAR: bool>(
+    avx2: bool,
+    args: Args,
+) -> Deriv {
+    let wall = args.2.has_wall_velocity();
+    #[cfg(target_arch = "x86_64")]
+    if avx2 {
+        // SAFETY: `avx2` comes from `has_avx2`, which asked the CPU.
+        return unsafe {
+            if wall {
+                sum_avx2::<DIFFUSE, FOURTAKAS, LAMINAR, true>(args)
+            } else {
+                sum_avx2::<DIFFUSE, FOURTAKAS, LAMINAR, false>(args)
+            }
+        };
+    }
+    let _ = avx2;
+    if wall {
+        sum_any::<DIFFUSE, FOURTAKAS, LAMINAR, true>(args)
+    } else {
+        sum_any::<DIFFUSE, FOURTAKAS, LAMINAR, false>(args)
+    }
+}
+
+/// [`sum`] built for AVX2 (8 lanes in one register).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+#[inline(never)]
+unsafe fn sum_avx2<
+    const DIFFUSE: bool,
+    const FOURTAKAS: bool,
+    const LAMINAR: bool,
+    const WALL: bool,
+>(
+    args: Args,
+) -> Deriv {
+    sum::<crate::v8::avx::A8, DIFFUSE, FOURTAKAS, LAMINAR, WALL>(args)
+}
+
+/// [`sum`] for the baseline instruction set.
+#[inline(never)]
+fn sum_any<const DIFFUSE: bool, const FOURTAKAS: bool, const LAMINAR: bool, const WALL: bool>(
+    args: Args,
+) -> Deriv {
+    sum::<V8, DIFFUSE, FOURTAKAS, LAMINAR, WALL>(args)
 }
 
 /// Per-lane running sums.
-#[derive(Default)]
-struct Acc {
-    ax: [f32; LANES],
-    ay: [f32; LANES],
-    az: [f32; LANES],
-    drho_v: [f32; LANES],
-    drho_d: [f32; LANES],
-    visc: [f32; LANES],
+struct Acc<T> {
+    ax: T,
+    ay: T,
+    az: T,
+    drho_v: T,
+    drho_d: T,
+    visc: T,
+    /// Pairs counted in f32 (exact below 2^24 per lane).
+    pairs: T,
 }
 
 /// What particle a brings to each of its pairs.
@@ -114,244 +147,234 @@ struct Own {
     inv_rho: f32,
 }
 
-type Args<'a> = (
-    &'a PairConsts,
-    f32,
-    &'a [Packed],
-    &'a Ranges,
-    &'a [[f32; 3]],
-    usize,
-);
-
-impl Default for Block {
-    fn default() -> Self {
-        Block {
-            n: 0,
-            hits: [0; BLOCK],
-            rx: [[0.0; LANES]; CHUNKS],
-            ry: [[0.0; LANES]; CHUNKS],
-            rz: [[0.0; LANES]; CHUNKS],
-            r2: [[0.0; LANES]; CHUNKS],
-            vx: [[0.0; LANES]; CHUNKS],
-            vy: [[0.0; LANES]; CHUNKS],
-            vz: [[0.0; LANES]; CHUNKS],
-            wx: [[0.0; LANES]; CHUNKS],
-            wy: [[0.0; LANES]; CHUNKS],
-            wz: [[0.0; LANES]; CHUNKS],
-            rho: [[1.0; LANES]; CHUNKS],
-            p_r: [[0.0; LANES]; CHUNKS],
-            inv_rho: [[0.0; LANES]; CHUNKS],
-            vol: [[0.0; LANES]; CHUNKS],
-            fluid: [[0.0; LANES]; CHUNKS],
-        }
-    }
-}
-
 /// The pair sums of particle a for the scene's terms (density diffusion or none, Fourtakas's
-/// hydrostatic correction, the laminar term: constants, so that no lane loop holds a branch).
+/// hydrostatic correction, the laminar term, no-slip wall velocities: constants, so that no lane
+/// loop holds a branch).
 #[inline(always)]
-fn sum<const DIFFUSE: bool, const FOURTAKAS: bool, const LAMINAR: bool>(
-    avx2: bool,
-    (c, rho0, pk, ranges, wall_visc, a): Args,
-    b: &mut Block,
+fn sum<
+    T: Lane,
+    const DIFFUSE: bool,
+    const FOURTAKAS: bool,
+    const LAMINAR: bool,
+    const WALL: bool,
+>(
+    (c, rho0, cols, ranges, a): Args,
 ) -> Deriv {
-    let pa = pk[a];
     let own = Own {
-        v: pa.v,
-        rho: pa.rho,
-        p_r: pa.p_r,
-        inv_rho: pa.inv_rho,
+        v: cols.vel(a),
+        rho: cols.rho[a],
+        p_r: cols.p_r[a],
+        inv_rho: cols.inv_rho[a],
     };
-    b.n = 0;
-    let mut acc = Acc::default();
-    let mut pairs = 0u32;
-    let eval = |b: &mut Block, acc: &mut Acc| {
-        #[cfg(target_arch = "x86_64")]
-        if avx2 {
-            // SAFETY: `avx2` comes from `has_avx2`, which asked the CPU.
-            return unsafe { evaluate_avx2::<DIFFUSE, FOURTAKAS, LAMINAR>(c, rho0, &own, b, acc) };
-        }
-        let _ = avx2;
-        evaluate_any::<DIFFUSE, FOURTAKAS, LAMINAR>(c, rho0, &own, b, acc)
+    let xa = cols.pos(a);
+    let z = T::splat(0.0);
+    let mut acc = Acc {
+        ax: z,
+        ay: z,
+        az: z,
+        drho_v: z,
+        drho_d: z,
+        visc: z,
+        pairs: z,
     };
     for &(start, end, s) in ranges.as_slice() {
-        let o = [0, 1, 2].map(|k| pa.x[k] - s[k] as f32);
-        let mut chunk = start as usize;
+        let o = [0, 1, 2].map(|k| xa[k] - s[k] as f32);
         let end = end as usize;
-        while chunk < end {
-            // Branch-free filter: every candidate's index is written at the list's end and
-            // only a hit moves the end on (a hit-or-miss branch is unpredictable, a third to a
-            // half hit, and its mispredictions cost more than the arithmetic).
-            let stop = end.min(chunk + (BLOCK - b.n));
-            let first = b.n;
-            let mut n = first;
-            let hits = &mut b.hits;
-            for (j, pb) in pk[chunk..stop].iter().enumerate() {
-                let (rx, ry, rz) = (o[0] - pb.x[0], o[1] - pb.x[1], o[2] - pb.x[2]);
-                let r2 = rx * rx + ry * ry + rz * rz;
-                hits[n.min(BLOCK - 1)] = (chunk + j) as u32;
-                n += (r2 < c.support2) as usize;
-            }
-            b.n = n;
-            chunk = stop;
-            for k in first..n {
-                let j = b.hits[k] as usize;
-                let pb = &pk[j];
-                let (rx, ry, rz) = (o[0] - pb.x[0], o[1] - pb.x[1], o[2] - pb.x[2]);
-                let r2 = rx * rx + ry * ry + rz * rz;
-                // The particle itself (r = 0) adds nothing to any sum; it is not a pair.
-                pairs += (r2 > 0.0) as u32;
-                let fluid = pb.kind == FLUID;
-                let w = if fluid || wall_visc.is_empty() {
-                    pb.v
-                } else {
-                    wall_visc[j]
-                };
-                b.rx[k / LANES][k % LANES] = rx;
-                b.ry[k / LANES][k % LANES] = ry;
-                b.rz[k / LANES][k % LANES] = rz;
-                b.r2[k / LANES][k % LANES] = r2;
-                b.vx[k / LANES][k % LANES] = pb.v[0];
-                b.vy[k / LANES][k % LANES] = pb.v[1];
-                b.vz[k / LANES][k % LANES] = pb.v[2];
-                b.wx[k / LANES][k % LANES] = w[0];
-                b.wy[k / LANES][k % LANES] = w[1];
-                b.wz[k / LANES][k % LANES] = w[2];
-                b.rho[k / LANES][k % LANES] = pb.rho;
-                b.p_r[k / LANES][k % LANES] = pb.p_r;
-                b.inv_rho[k / LANES][k % LANES] = pb.inv_rho;
-                b.vol[k / LANES][k % LANES] = pb.vol;
-                b.fluid[k / LANES][k % LANES] = fluid as u32 as f32;
-            }
-            if b.n == BLOCK {
-                eval(b, &mut acc);
-            }
+        let mut j = start as usize;
+        while j < end {
+            group::<T, DIFFUSE, FOURTAKAS, LAMINAR, WALL>(
+                c,
+                rho0,
+                &own,
+                cols,
+                (o, j, end - j),
+                &mut acc,
+            );
+            j += LANES;
         }
     }
-    if b.n > 0 {
-        eval(b, &mut acc);
-    }
-    let add = |v: &[f32; LANES]| ((v[0] + v[1]) + (v[2] + v[3])) + ((v[4] + v[5]) + (v[6] + v[7]));
-    let visc = acc.visc.iter().fold(0.0f32, |m, &v| m.max(v));
     let g = c.gravity;
     Deriv {
         ace: [
-            add(&acc.ax) + g[0],
-            add(&acc.ay) + g[1],
-            add(&acc.az) + g[2],
+            acc.ax.sum() + g[0],
+            acc.ay.sum() + g[1],
+            acc.az.sum() + g[2],
         ],
-        drho: own.rho * add(&acc.drho_v) + c.diff * add(&acc.drho_d),
-        visc,
-        pairs,
+        drho: own.rho * acc.drho_v.sum() + c.diff * acc.drho_d.sum(),
+        visc: acc.visc.max_lane(),
+        pairs: acc.pairs.to_array().iter().map(|&n| n as u32).sum(),
         exchange: 0.0,
     }
 }
 
-/// [`evaluate`] built for AVX2 (8 lanes in one register).
+/// The pair terms of the eight candidates from `j` (those of them before the range's end,
+/// `left` away, and closer than 2h to `o`) into the lanes.
+#[inline(always)]
+fn group<
+    T: Lane,
+    const DIFFUSE: bool,
+    const FOURTAKAS: bool,
+    const LAMINAR: bool,
+    const WALL: bool,
+>(
+    c: &PairConsts,
+    rho0: f32,
+    a: &Own,
+    cols: &Columns,
+    (o, j, left): ([f32; 3], usize, usize),
+    acc: &mut Acc<T>,
+) {
+    let s = T::splat;
+    let load = |v: &[f32]| T::load(v, j);
+    let rx = s(o[0]) - load(&cols.x);
+    let ry = s(o[1]) - load(&cols.y);
+    let rz = s(o[2]) - load(&cols.z);
+    let r2 = rx * rx + ry * ry + rz * rz;
+    // Lanes past the range's end (l ≥ left) and beyond 2h are masked.
+    let hit = r2.lt(s(c.support2)) & T::from_array(IOTA).lt(s(left.min(LANES) as f32));
+    if !T::any(hit) {
+        return;
+    }
+    let zero = s(0.0);
+    // The particle itself (r = 0) adds nothing to any sum; it is not a pair.
+    acc.pairs = acc.pairs + T::select(hit & r2.gt(zero), s(1.0), zero);
+    let (vxb, vyb, vzb) = (load(&cols.vx), load(&cols.vy), load(&cols.vz));
+    let q = r2.sqrt() * s(c.inv_h);
+    let t = s(1.0) - s(0.5) * q;
+    // A masked lane's F is 0, and so is every term below that it multiplies.
+    let f = T::select(hit, s(c.grad) * t * t * t, zero);
+    let (vx, vy, vz) = (s(a.v[0]) - vxb, s(a.v[1]) - vyb, s(a.v[2]) - vzb);
+    let vr = vx * rx + vy * ry + vz * rz;
+    let volb = load(&cols.vol);
+    // Continuity: ρ_a Σ V_b v_ab·∇W, with ∇W = F r.
+    acc.drho_v = acc.drho_v + volb * vr * f;
+    let inv_r2e = s(1.0) / (r2 + s(c.eta2));
+    let rhob = load(&cols.rho);
+    if DIFFUSE {
+        let mut drho = rhob - s(a.rho);
+        if FOURTAKAS {
+            drho = drho - hydrostatic(c, rho0, rz);
+        }
+        let d = volb * drho * f * r2 * inv_r2e;
+        let fluid = load(&cols.fluid).gt(zero);
+        acc.drho_d = acc.drho_d + T::select(fluid, d, zero);
+    }
+    // Momentum: pressure plus Monaghan's artificial viscosity on approach, with the velocity
+    // the viscous term sees.
+    let (ux, uy, uz) = if WALL {
+        let (wx, wy, wz) = (load(&cols.wx), load(&cols.wy), load(&cols.wz));
+        (s(a.v[0]) - wx, s(a.v[1]) - wy, s(a.v[2]) - wz)
+    } else {
+        (vx, vy, vz)
+    };
+    let ur = ux * rx + uy * ry + uz * rz;
+    let mu = T::select(hit, s(c.h) * ur * inv_r2e, zero);
+    let pi_v = s(-c.visc_alpha_c) * mu * s(2.0) / (s(a.rho) + rhob);
+    let pi = T::select(ur.lt(zero), pi_v, zero);
+    acc.visc = acc.visc.max(mu.abs());
+    // (P_a + P_b)/(ρ_a ρ_b), the DualSPHysics form of PHYSICS.md.
+    let prs = s(a.p_r) * load(&cols.inv_rho) + load(&cols.p_r) * s(a.inv_rho);
+    let scal = s(-c.mass) * (prs + pi) * f;
+    acc.ax = acc.ax + scal * rx;
+    acc.ay = acc.ay + scal * ry;
+    acc.az = acc.az + scal * rz;
+    if LAMINAR {
+        // Lo and Shao (2002) laminar term.
+        let lam = s(c.mass * c.four_nu) * f * r2 * inv_r2e / (s(a.rho) + rhob);
+        acc.ax = acc.ax + lam * ux;
+        acc.ay = acc.ay + lam * uy;
+        acc.az = acc.az + lam * uz;
+    }
+}
+
+/// A DBC wall particle's density rate by continuity over its fluid neighbours (see
+/// [`crate::interact::interact`]), eight candidates at a time as [`fluid_sum`], on the AVX2
+/// build where `avx2`.
+#[inline(always)]
+pub fn dbc_wall_sum(
+    avx2: bool,
+    c: &PairConsts,
+    cols: &Columns,
+    ranges: &Ranges,
+    a: usize,
+) -> Deriv {
+    #[cfg(target_arch = "x86_64")]
+    if avx2 {
+        // SAFETY: `avx2` comes from `has_avx2`, which asked the CPU.
+        return unsafe { dbc_wall_avx2(c, cols, ranges, a) };
+    }
+    let _ = avx2;
+    dbc_wall_any(c, cols, ranges, a)
+}
+
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 #[inline(never)]
-unsafe fn evaluate_avx2<const DIFFUSE: bool, const FOURTAKAS: bool, const LAMINAR: bool>(
-    c: &PairConsts,
-    rho0: f32,
-    a: &Own,
-    b: &mut Block,
-    acc: &mut Acc,
-) {
-    evaluate::<DIFFUSE, FOURTAKAS, LAMINAR>(c, rho0, a, b, acc)
+unsafe fn dbc_wall_avx2(c: &PairConsts, cols: &Columns, ranges: &Ranges, a: usize) -> Deriv {
+    dbc_wall::<crate::v8::avx::A8>(c, cols, ranges, a)
 }
 
-/// [`evaluate`] for the baseline instruction set.
 #[inline(never)]
-fn evaluate_any<const DIFFUSE: bool, const FOURTAKAS: bool, const LAMINAR: bool>(
-    c: &PairConsts,
-    rho0: f32,
-    a: &Own,
-    b: &mut Block,
-    acc: &mut Acc,
-) {
-    evaluate::<DIFFUSE, FOURTAKAS, LAMINAR>(c, rho0, a, b, acc)
+fn dbc_wall_any(c: &PairConsts, cols: &Columns, ranges: &Ranges, a: usize) -> Deriv {
+    dbc_wall::<V8>(c, cols, ranges, a)
 }
 
-/// The pair terms of the block's neighbours into the lanes; the block is left empty.
 #[inline(always)]
-fn evaluate<const DIFFUSE: bool, const FOURTAKAS: bool, const LAMINAR: bool>(
-    c: &PairConsts,
-    rho0: f32,
-    a: &Own,
-    b: &mut Block,
-    acc: &mut Acc,
-) {
-    // Lanes past the last neighbour read a neutral pair: no offset, no volume, the particle's
-    // own velocity, so every term they add is zero.
-    let full = b.n.next_multiple_of(LANES);
-    for k in b.n..full {
-        b.rx[k / LANES][k % LANES] = 0.0;
-        b.ry[k / LANES][k % LANES] = 0.0;
-        b.rz[k / LANES][k % LANES] = 0.0;
-        b.r2[k / LANES][k % LANES] = 0.0;
-        b.vx[k / LANES][k % LANES] = a.v[0];
-        b.vy[k / LANES][k % LANES] = a.v[1];
-        b.vz[k / LANES][k % LANES] = a.v[2];
-        b.wx[k / LANES][k % LANES] = a.v[0];
-        b.wy[k / LANES][k % LANES] = a.v[1];
-        b.wz[k / LANES][k % LANES] = a.v[2];
-        b.rho[k / LANES][k % LANES] = 1.0;
-        b.p_r[k / LANES][k % LANES] = 0.0;
-        b.inv_rho[k / LANES][k % LANES] = 0.0;
-        b.vol[k / LANES][k % LANES] = 0.0;
-        b.fluid[k / LANES][k % LANES] = 0.0;
-    }
-    for ch in 0..full / LANES {
-        for l in 0..LANES {
-            let (rx, ry, rz, r2) = (b.rx[ch][l], b.ry[ch][l], b.rz[ch][l], b.r2[ch][l]);
-            let q = r2.sqrt() * c.inv_h;
-            let t = 1.0 - 0.5 * q;
-            let f = c.grad * t * t * t;
-            let (vx, vy, vz) = (
-                a.v[0] - b.vx[ch][l],
-                a.v[1] - b.vy[ch][l],
-                a.v[2] - b.vz[ch][l],
-            );
-            let vr = vx * rx + vy * ry + vz * rz;
-            // Continuity: ρ_a Σ V_b v_ab·∇W, with ∇W = F r.
-            acc.drho_v[l] += b.vol[ch][l] * vr * f;
-            let inv_r2e = 1.0 / (r2 + c.eta2);
-            let rhob = b.rho[ch][l];
-            if DIFFUSE {
-                let mut drho = rhob - a.rho;
-                if FOURTAKAS {
-                    drho -= c.hydrostatic_select(rho0, rz);
-                }
-                let d = b.vol[ch][l] * drho * f * r2 * inv_r2e;
-                acc.drho_d[l] += if b.fluid[ch][l] != 0.0 { d } else { 0.0 };
+fn dbc_wall<T: Lane>(c: &PairConsts, cols: &Columns, ranges: &Ranges, a: usize) -> Deriv {
+    let s = T::splat;
+    let (xa, va) = (cols.pos(a), cols.vel(a));
+    let zero = s(0.0);
+    let (mut drho, mut visc, mut pairs) = (zero, zero, zero);
+    for &(start, end, sh) in ranges.as_slice() {
+        let o = [0, 1, 2].map(|k| xa[k] - sh[k] as f32);
+        let end = end as usize;
+        let mut j = start as usize;
+        while j < end {
+            let at = j;
+            j += LANES;
+            let load = |v: &[f32]| T::load(v, at);
+            let rx = s(o[0]) - load(&cols.x);
+            let ry = s(o[1]) - load(&cols.y);
+            let rz = s(o[2]) - load(&cols.z);
+            let r2 = rx * rx + ry * ry + rz * rz;
+            let left = s((end - at).min(LANES) as f32);
+            let hit = r2.lt(s(c.support2))
+                & s(1e-18).lt(r2)
+                & load(&cols.fluid).gt(zero)
+                & T::from_array(IOTA).lt(left);
+            if !T::any(hit) {
+                continue;
             }
-            // Momentum: pressure plus Monaghan's artificial viscosity on approach, with the
-            // velocity the viscous term sees.
-            let (ux, uy, uz) = (
-                a.v[0] - b.wx[ch][l],
-                a.v[1] - b.wy[ch][l],
-                a.v[2] - b.wz[ch][l],
-            );
-            let ur = ux * rx + uy * ry + uz * rz;
-            let mu = c.h * ur * inv_r2e;
-            let pi_v = -c.visc_alpha_c * mu * 2.0 / (a.rho + rhob);
-            let pi = if ur < 0.0 { pi_v } else { 0.0 };
-            acc.visc[l] = acc.visc[l].max(mu.abs());
-            // (P_a + P_b)/(ρ_a ρ_b), the DualSPHysics form of PHYSICS.md.
-            let prs = a.p_r * b.inv_rho[ch][l] + b.p_r[ch][l] * a.inv_rho;
-            let scal = -c.mass * (prs + pi) * f;
-            acc.ax[l] += scal * rx;
-            acc.ay[l] += scal * ry;
-            acc.az[l] += scal * rz;
-            if LAMINAR {
-                // Lo and Shao (2002) laminar term.
-                let lam = c.mass * c.four_nu * f * r2 * inv_r2e / (a.rho + rhob);
-                acc.ax[l] += lam * ux;
-                acc.ay[l] += lam * uy;
-                acc.az[l] += lam * uz;
-            }
+            pairs = pairs + T::select(hit, s(1.0), zero);
+            let q = r2.sqrt() * s(c.inv_h);
+            let t = s(1.0) - s(0.5) * q;
+            let f = T::select(hit, s(c.grad) * t * t * t, zero);
+            let vr = (s(va[0]) - load(&cols.vx)) * rx
+                + (s(va[1]) - load(&cols.vy)) * ry
+                + (s(va[2]) - load(&cols.vz)) * rz;
+            drho = drho + load(&cols.vol) * vr * f;
+            let mu = T::select(hit, s(c.h) * vr / (r2 + s(c.eta2)), zero);
+            visc = visc.max(mu.abs());
         }
     }
-    b.n = 0;
+    Deriv {
+        ace: [0.0; 3],
+        drho: cols.rho[a] * drho.sum(),
+        visc: visc.max_lane(),
+        pairs: pairs.to_array().iter().map(|&n| n as u32).sum(),
+        exchange: 0.0,
+    }
+}
+
+/// Fourtakas's hydrostatic difference ρ^H_b − ρ^H_a for Δz = z_a − z_b, lane by lane (the
+/// scalar form: `PairConsts::hydrostatic`).
+#[inline(always)]
+fn hydrostatic<T: Lane>(c: &PairConsts, rho0: f32, dz: T) -> T {
+    let s = T::splat;
+    if c.hyd_x == 0.0 {
+        s(c.hyd_lin) * dz
+    } else {
+        let x = s(c.hyd_x) * dz;
+        s(rho0) * x * (s(c.hyd_inv_gamma) + x * (s(c.hyd_c2) + x * s(c.hyd_c3)))
+    }
 }

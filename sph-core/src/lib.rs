@@ -16,6 +16,7 @@
 #![allow(clippy::needless_range_loop)]
 
 pub mod bodies;
+pub mod columns;
 pub mod compute;
 mod corrected;
 pub mod cpu;
@@ -37,6 +38,7 @@ pub mod rigid;
 pub mod state;
 pub mod step;
 pub mod transducer;
+mod v8;
 
 pub use bodies::{BodyFailure, BodyMotion, Stage};
 pub use compute::{Compute, Forces};

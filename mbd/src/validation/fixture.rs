@@ -60,6 +60,7 @@ impl HingeCase {
         let config = GraphConfig {
             gravity: DVec3::new(0.0, 0.0, -self.gravity),
             substeps: self.substeps,
+            ..GraphConfig::default()
         };
         let mut b = BodyGraph::builder(config);
         let (props, _) = paper_body(self.lever_arm, self.inertia);

@@ -6,9 +6,10 @@ mod bodies;
 mod integrate;
 
 use crate::bodies::Stage;
+use crate::columns::{self, Columns};
 use crate::compute::{Compute, Forces};
 use crate::grid::Grid;
-use crate::interact::{interact, pack, Deriv, Packed};
+use crate::interact::{interact, Deriv};
 use crate::mdbc;
 use crate::model::{Model, WallTreatment};
 use crate::open::OpenBoundaries;
@@ -22,7 +23,7 @@ use rayon::prelude::*;
 pub const BYTES_PER_PARTICLE: usize = 24 + 12 + 4 + 1 + 4 // state arrays
     + 24 + 12 + 4 // start-of-step copies
     + std::mem::size_of::<Deriv>() + 4 // derivatives, pressure
-    + std::mem::size_of::<Packed>() // packed neighbour data
+    + columns::BYTES_PER_PARTICLE // neighbour data, field by field
     + 4 + 4; // cell index, permutation
 
 /// Every buffer a step needs, kept between steps so the loop never allocates.
@@ -34,7 +35,7 @@ pub struct Cpu {
     rho_pre: Vec<f32>,
     deriv: Vec<Deriv>,
     press: Vec<f32>,
-    packed: Vec<Packed>,
+    cols: Columns,
     walls: Vec<u32>,
     /// Indices of the body particles (a subset of `walls`), in the current order.
     body_idx: Vec<u32>,
@@ -129,14 +130,8 @@ impl Compute for Cpu {
     fn forces(&mut self, model: &Model, stage: Stage, p: &mut Particles) -> Forces {
         self.refresh_walls(model, stage, p);
         equation_of_state(model, p, &mut self.press);
-        pack(model, p, &self.press, &mut self.packed);
-        interact(
-            model,
-            &self.grid,
-            &self.packed,
-            &self.visc_vel,
-            &mut self.deriv,
-        );
+        self.cols.fill(model, p, &self.press, &self.visc_vel);
+        interact(model, &self.grid, &self.cols, &mut self.deriv);
         let (dt, pairs) = dt_estimate(model, p, &self.deriv);
         Forces { dt, pairs }
     }

@@ -30,9 +30,9 @@ fn max_interior_drho(eos: &str, diffusion: &str) -> f64 {
     let p = &b.state.particles;
     let press: Vec<f32> = p.rho.iter().map(|&r| b.model.eos.pressure_f32(r)).collect();
     let mut d = vec![];
-    let mut packed = vec![];
-    sph_core::interact::pack(&b.model, p, &press, &mut packed);
-    sph_core::interact::interact(&b.model, s.grid(), &packed, &[], &mut d);
+    let mut cols = sph_core::columns::Columns::default();
+    cols.fill(&b.model, p, &press, &[]);
+    sph_core::interact::interact(&b.model, s.grid(), &cols, &mut d);
     (0..p.len())
         .filter(|&i| p.kind[i] == Kind::Fluid)
         .map(|i| d[i].drho.abs() as f64)
