@@ -61,6 +61,19 @@ impl Columns {
         fill_with(&mut self.y, n, 0.0, &|i| (p.pos[i][1] - o[1]) as f32);
         fill_with(&mut self.z, n, 0.0, &|i| (p.pos[i][2] - o[2]) as f32);
         let mass = model.mass as f32;
+        // Open-boundary buffers are fluid to their neighbours (diffusion, viscosity).
+        self.kind.resize(n, 0);
+        self.kind
+            .par_iter_mut()
+            .zip(&p.kind)
+            .with_min_len(4096)
+            .for_each(|(k, &kind)| {
+                *k = match kind {
+                    Kind::Buffer => FLUID,
+                    k => k as u8,
+                }
+            });
+        let kind = &self.kind;
         fill_with(&mut self.vx, n, 0.0, &|i| p.vel[i][0]);
         fill_with(&mut self.vy, n, 0.0, &|i| p.vel[i][1]);
         fill_with(&mut self.vz, n, 0.0, &|i| p.vel[i][2]);
@@ -69,10 +82,9 @@ impl Columns {
             self.wy.clear();
             self.wz.clear();
         } else {
-            let fluid = |i: usize| matches!(p.kind[i], Kind::Fluid | Kind::Buffer);
             let w = |k: usize| {
                 move |i: usize| {
-                    if fluid(i) {
+                    if kind[i] == FLUID {
                         p.vel[i][k]
                     } else {
                         wall_visc[i][k]
@@ -87,19 +99,9 @@ impl Columns {
         fill_with(&mut self.p_r, n, 0.0, &|i| press[i] / p.rho[i]);
         fill_with(&mut self.inv_rho, n, 0.0, &|i| 1.0 / p.rho[i]);
         fill_with(&mut self.vol, n, 0.0, &|i| mass / p.rho[i]);
-        let fluid = |i: usize| matches!(p.kind[i], Kind::Fluid | Kind::Buffer) as u32 as f32;
-        fill_with(&mut self.fluid, n, 0.0, &fluid);
-        self.kind.resize(n, 0);
-        self.kind
-            .par_iter_mut()
-            .zip(&p.kind)
-            .with_min_len(4096)
-            .for_each(|(k, &kind)| {
-                *k = match kind {
-                    Kind::Buffer => FLUID,
-                    k => k as u8,
-                }
-            });
+        fill_with(&mut self.fluid, n, 0.0, &|i| {
+            (kind[i] == FLUID) as u32 as f32
+        });
     }
 
     /// The particle count (the arrays are [`PAD`] longer).

@@ -7,7 +7,7 @@ use crate::columns::{Columns, BODY, FLUID};
 use crate::eos::Eos;
 use crate::grid::{Grid, Ranges};
 use crate::model::{Diffusion, Model, WallTreatment};
-use crate::particles::{Kind, Particles};
+use crate::particles::Particles;
 
 use rayon::prelude::*;
 
@@ -122,39 +122,24 @@ pub struct Packed {
     pub p_r: f32,
     pub inv_rho: f32,
     pub vol: f32,
-    /// The particle's [`Kind`] as a number (0 fluid; buffers pack as fluid).
+    /// The particle's [`Kind`](crate::Kind) as a number (0 fluid; buffers pack as fluid).
     pub kind: u32,
 }
 
-/// Fills `out` from the particles and their pressures.
+/// Fills `out` from the particles and their pressures: the CPU's [`Columns`], record by record.
 pub fn pack(model: &Model, p: &Particles, press: &[f32], out: &mut Vec<Packed>) {
-    let o = model.domain.min;
-    let mass = model.mass as f32;
-    out.resize(p.len(), Packed::default());
-    out.par_iter_mut()
-        .enumerate()
-        .with_min_len(4096)
-        .for_each(|(i, k)| {
-            let x = p.pos[i];
-            let r = p.rho[i];
-            *k = Packed {
-                x: [
-                    (x[0] - o[0]) as f32,
-                    (x[1] - o[1]) as f32,
-                    (x[2] - o[2]) as f32,
-                ],
-                rho: r,
-                v: p.vel[i],
-                p_r: press[i] / r,
-                inv_rho: 1.0 / r,
-                vol: mass / r,
-                // Open-boundary buffers are fluid to their neighbours (diffusion, viscosity).
-                kind: match p.kind[i] {
-                    Kind::Buffer => FLUID as u32,
-                    k => k as u32,
-                },
-            };
-        });
+    let mut c = Columns::default();
+    c.fill(model, p, press, &[]);
+    out.clear();
+    out.extend((0..c.len()).map(|i| Packed {
+        x: c.pos(i),
+        rho: c.rho[i],
+        v: c.vel(i),
+        p_r: c.p_r[i],
+        inv_rho: c.inv_rho[i],
+        vol: c.vol[i],
+        kind: c.kind[i] as u32,
+    }));
 }
 
 /// Computes the derivatives of every particle into `out` (resized to the particle count)
@@ -245,11 +230,10 @@ fn within_support(
     hits: &mut [u32; HITS],
 ) -> usize {
     let mut n = 0usize;
-    for j in 0..stop - start {
-        let b = start + j;
+    for b in start..stop {
         let (rx, ry, rz) = (o[0] - cols.x[b], o[1] - cols.y[b], o[2] - cols.z[b]);
         let r2 = rx * rx + ry * ry + rz * rz;
-        hits[n] = (start + j) as u32;
+        hits[n] = b as u32;
         n += (r2 < c.support2) as usize;
     }
     n

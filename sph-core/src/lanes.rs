@@ -166,7 +166,6 @@ fn sum<
         p_r: cols.p_r[a],
         inv_rho: cols.inv_rho[a],
     };
-    let xa = cols.pos(a);
     let z = T::splat(0.0);
     let mut acc = Acc {
         ax: z,
@@ -177,22 +176,9 @@ fn sum<
         visc: z,
         pairs: z,
     };
-    for &(start, end, s) in ranges.as_slice() {
-        let o = [0, 1, 2].map(|k| xa[k] - s[k] as f32);
-        let end = end as usize;
-        let mut j = start as usize;
-        while j < end {
-            group::<T, DIFFUSE, FOURTAKAS, LAMINAR, WALL>(
-                c,
-                rho0,
-                &own,
-                cols,
-                (o, j, end - j),
-                &mut acc,
-            );
-            j += LANES;
-        }
-    }
+    for_each_group(c, cols, cols.pos(a), ranges, |g: Group<T>| {
+        pair_terms::<T, DIFFUSE, FOURTAKAS, LAMINAR, WALL>(c, rho0, &own, cols, g, &mut acc)
+    });
     let g = c.gravity;
     Deriv {
         ace: [
@@ -207,10 +193,67 @@ fn sum<
     }
 }
 
-/// The pair terms of the eight candidates from `j` (those of them before the range's end,
-/// `left` away, and closer than 2h to `o`) into the lanes.
+/// Eight consecutive candidates of one range: their first index, offsets r = x_a − x_b (the
+/// range's periodic shift applied), r², and the mask of those before the range's end and
+/// closer than 2h.
+struct Group<T: Lane> {
+    j: usize,
+    rx: T,
+    ry: T,
+    rz: T,
+    r2: T,
+    hit: T::Mask,
+}
+
+/// Calls `f` for each group of eight candidates of `ranges` that holds one within 2h of `xa`
+/// (a group with none is passed over), in index order.
 #[inline(always)]
-fn group<
+fn for_each_group<T: Lane>(
+    c: &PairConsts,
+    cols: &Columns,
+    xa: [f32; 3],
+    ranges: &Ranges,
+    mut f: impl FnMut(Group<T>),
+) {
+    let s = T::splat;
+    for &(start, end, shift) in ranges.as_slice() {
+        let o = [0, 1, 2].map(|k| xa[k] - shift[k] as f32);
+        let end = end as usize;
+        let mut j = start as usize;
+        while j < end {
+            let rx = s(o[0]) - T::load(&cols.x, j);
+            let ry = s(o[1]) - T::load(&cols.y, j);
+            let rz = s(o[2]) - T::load(&cols.z, j);
+            let r2 = rx * rx + ry * ry + rz * rz;
+            let left = s((end - j).min(LANES) as f32);
+            let hit = r2.lt(s(c.support2)) & T::from_array(IOTA).lt(left);
+            if T::any(hit) {
+                f(Group {
+                    j,
+                    rx,
+                    ry,
+                    rz,
+                    r2,
+                    hit,
+                });
+            }
+            j += LANES;
+        }
+    }
+}
+
+/// The quintic Wendland's F (∇W = F r) at r², 0 where the mask is clear.
+#[inline(always)]
+fn kernel_f<T: Lane>(c: &PairConsts, r2: T, hit: T::Mask) -> T {
+    let s = T::splat;
+    let q = r2.sqrt() * s(c.inv_h);
+    let t = s(1.0) - s(0.5) * q;
+    T::select(hit, s(c.grad) * t * t * t, s(0.0))
+}
+
+/// The pair terms of one group of candidates into the lanes.
+#[inline(always)]
+fn pair_terms<
     T: Lane,
     const DIFFUSE: bool,
     const FOURTAKAS: bool,
@@ -221,28 +264,24 @@ fn group<
     rho0: f32,
     a: &Own,
     cols: &Columns,
-    (o, j, left): ([f32; 3], usize, usize),
+    Group {
+        j,
+        rx,
+        ry,
+        rz,
+        r2,
+        hit,
+    }: Group<T>,
     acc: &mut Acc<T>,
 ) {
     let s = T::splat;
     let load = |v: &[f32]| T::load(v, j);
-    let rx = s(o[0]) - load(&cols.x);
-    let ry = s(o[1]) - load(&cols.y);
-    let rz = s(o[2]) - load(&cols.z);
-    let r2 = rx * rx + ry * ry + rz * rz;
-    // Lanes past the range's end (l ≥ left) and beyond 2h are masked.
-    let hit = r2.lt(s(c.support2)) & T::from_array(IOTA).lt(s(left.min(LANES) as f32));
-    if !T::any(hit) {
-        return;
-    }
     let zero = s(0.0);
     // The particle itself (r = 0) adds nothing to any sum; it is not a pair.
     acc.pairs = acc.pairs + T::select(hit & r2.gt(zero), s(1.0), zero);
     let (vxb, vyb, vzb) = (load(&cols.vx), load(&cols.vy), load(&cols.vz));
-    let q = r2.sqrt() * s(c.inv_h);
-    let t = s(1.0) - s(0.5) * q;
     // A masked lane's F is 0, and so is every term below that it multiplies.
-    let f = T::select(hit, s(c.grad) * t * t * t, zero);
+    let f = kernel_f(c, r2, hit);
     let (vx, vy, vz) = (s(a.v[0]) - vxb, s(a.v[1]) - vyb, s(a.v[2]) - vzb);
     let vr = vx * rx + vy * ry + vz * rz;
     let volb = load(&cols.vol);
@@ -322,41 +361,25 @@ fn dbc_wall_any(c: &PairConsts, cols: &Columns, ranges: &Ranges, a: usize) -> De
 #[inline(always)]
 fn dbc_wall<T: Lane>(c: &PairConsts, cols: &Columns, ranges: &Ranges, a: usize) -> Deriv {
     let s = T::splat;
-    let (xa, va) = (cols.pos(a), cols.vel(a));
+    let va = cols.vel(a);
     let zero = s(0.0);
     let (mut drho, mut visc, mut pairs) = (zero, zero, zero);
-    for &(start, end, sh) in ranges.as_slice() {
-        let o = [0, 1, 2].map(|k| xa[k] - sh[k] as f32);
-        let end = end as usize;
-        let mut j = start as usize;
-        while j < end {
-            let at = j;
-            j += LANES;
-            let load = |v: &[f32]| T::load(v, at);
-            let rx = s(o[0]) - load(&cols.x);
-            let ry = s(o[1]) - load(&cols.y);
-            let rz = s(o[2]) - load(&cols.z);
-            let r2 = rx * rx + ry * ry + rz * rz;
-            let left = s((end - at).min(LANES) as f32);
-            let hit = r2.lt(s(c.support2))
-                & s(1e-18).lt(r2)
-                & load(&cols.fluid).gt(zero)
-                & T::from_array(IOTA).lt(left);
-            if !T::any(hit) {
-                continue;
-            }
-            pairs = pairs + T::select(hit, s(1.0), zero);
-            let q = r2.sqrt() * s(c.inv_h);
-            let t = s(1.0) - s(0.5) * q;
-            let f = T::select(hit, s(c.grad) * t * t * t, zero);
-            let vr = (s(va[0]) - load(&cols.vx)) * rx
-                + (s(va[1]) - load(&cols.vy)) * ry
-                + (s(va[2]) - load(&cols.vz)) * rz;
-            drho = drho + load(&cols.vol) * vr * f;
-            let mu = T::select(hit, s(c.h) * vr / (r2 + s(c.eta2)), zero);
-            visc = visc.max(mu.abs());
+    for_each_group(c, cols, cols.pos(a), ranges, |g: Group<T>| {
+        let load = |v: &[f32]| T::load(v, g.j);
+        // Fluid neighbours only, and not one at the wall particle's own place.
+        let hit = g.hit & s(1e-18).lt(g.r2) & load(&cols.fluid).gt(zero);
+        if !T::any(hit) {
+            return;
         }
-    }
+        pairs = pairs + T::select(hit, s(1.0), zero);
+        let f = kernel_f(c, g.r2, hit);
+        let vr = (s(va[0]) - load(&cols.vx)) * g.rx
+            + (s(va[1]) - load(&cols.vy)) * g.ry
+            + (s(va[2]) - load(&cols.vz)) * g.rz;
+        drho = drho + load(&cols.vol) * vr * f;
+        let mu = T::select(hit, s(c.h) * vr / (g.r2 + s(c.eta2)), zero);
+        visc = visc.max(mu.abs());
+    });
     Deriv {
         ace: [0.0; 3],
         drho: cols.rho[a] * drho.sum(),

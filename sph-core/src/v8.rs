@@ -155,20 +155,6 @@ macro_rules! binary {
                 map(|l| self.0[l] $op o.0[l])
             }
         }
-        impl $tr<f32> for V8 {
-            type Output = V8;
-            #[inline(always)]
-            fn $f(self, o: f32) -> V8 {
-                map(|l| self.0[l] $op o)
-            }
-        }
-        impl $tr<V8> for f32 {
-            type Output = V8;
-            #[inline(always)]
-            fn $f(self, o: V8) -> V8 {
-                map(|l| self $op o.0[l])
-            }
-        }
     };
 }
 binary!(Add, add, +);

@@ -13,8 +13,20 @@ pub(super) struct Start<'a> {
     pub rho: &'a [f32],
 }
 
+/// The components a particle moves along: x and z in 2-D, whose y stays where it is (exactly
+/// in the plane: an out-of-plane component, however small, would grow, as the pressure of a
+/// plane of particles pushes a neighbour that left it further out).
+fn axes(model: &Model) -> &'static [usize] {
+    if model.dim.n() == 3 {
+        &[0, 1, 2]
+    } else {
+        &[0, 2]
+    }
+}
+
 /// Fluid to n + ½ with the forces at n; DBC walls integrate their density, never below ρ0.
 pub(super) fn predict(model: &Model, dt: f64, deriv: &[Deriv], p: &mut Particles) {
+    let axes = axes(model);
     let rho0 = model.rho0() as f32;
     let dbc = model.walls == WallTreatment::Dbc;
     let half = (0.5 * dt) as f32;
@@ -27,7 +39,7 @@ pub(super) fn predict(model: &Model, dt: f64, deriv: &[Deriv], p: &mut Particles
         .with_min_len(2048)
         .for_each(|(((x, v), r), (d, &k))| match k {
             Kind::Fluid => {
-                for c in 0..3 {
+                for &c in axes {
                     x[c] += half64 * v[c] as f64;
                     v[c] += half * d.ace[c];
                 }
@@ -41,6 +53,7 @@ pub(super) fn predict(model: &Model, dt: f64, deriv: &[Deriv], p: &mut Particles
 /// Fluid from the state at n to n + 1 with the forces at n + ½; density by the symplectic
 /// ratio (2 − ε)/(2 + ε), ε = −(dρ/dt / ρ) dt.
 pub(super) fn correct(model: &Model, dt: f64, deriv: &[Deriv], start: Start, p: &mut Particles) {
+    let axes = axes(model);
     let rho0 = model.rho0() as f32;
     let dbc = model.walls == WallTreatment::Dbc;
     let half64 = 0.5 * dt;
@@ -63,7 +76,7 @@ pub(super) fn correct(model: &Model, dt: f64, deriv: &[Deriv], start: Start, p: 
             let rho_new = (r0 as f64 * (2.0 - eps) / (2.0 + eps)) as f32;
             match k {
                 Kind::Fluid => {
-                    for c in 0..3 {
+                    for &c in axes {
                         let vn = v0[c] + dtf * d.ace[c];
                         x[c] = x0[c] + half64 * (v0[c] as f64 + vn as f64);
                         v[c] = vn;
