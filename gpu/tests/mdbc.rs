@@ -3,7 +3,9 @@
 //! that the corrected interpolation has a gradient to extrapolate and the no-slip velocity a
 //! flow to mirror.
 //!
-//! Reference: the CPU refresh, which sums the moments and solves in f64; the device sums in f32
+//! Reference: the CPU's reference refresh (`Sums::Reference`), which sums the moments and
+//! solves in f64 (runs sum in f32 lanes about ρ0, scenarios/tests/corrected_lanes.rs); the
+//! device sums in f32
 //! about ρ0 and solves in f32. Bounds: each wall density within 2.5e-4 kg/m³ (4 ulp of an f32
 //! density near ρ0; measured 6.1e-5, one ulp), each no-slip velocity within 3e-5 of the
 //! fluid's largest speed (measured up to 9.5e-6: f32 sums of some 50 neighbours).
@@ -92,11 +94,13 @@ fn compare(dev: &Device, name: &str, dp: f64, slip: Slip) {
         model,
         &model.ghost,
         &grid,
+        &sph_core::columns::Columns::default(),
         &mut p,
         &walls,
         &mut buf,
         &mut cpu_visc,
         slip,
+        sph_core::mdbc::Sums::Reference,
     );
     let rho0 = model.rho0() as f32;
     let (mut worst_r, mut worst_v, mut raised) = (0.0f32, 0.0f32, 0);

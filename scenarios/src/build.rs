@@ -388,15 +388,20 @@ mod tests {
                 .filter(|&i| state.particles.kind[i as usize].is_boundary())
                 .collect();
             let mut at_start = state.particles.clone();
+            let mut cols = sph_core::columns::Columns::default();
+            cols.fill_motion(&model, &at_start);
+            cols.fill_sources(&model, &at_start);
             sph_core::mdbc::refresh_walls(
                 &model,
                 &model.ghost,
                 s.grid(),
+                &cols,
                 &mut at_start,
                 &walls,
                 &mut vec![],
                 &mut vec![],
                 sph_core::WallSlip::NoSlip,
+                sph_core::mdbc::Sums::Lanes,
             );
             step(&model, &mut state, &mut s, None).unwrap();
             let changed = walls

@@ -15,28 +15,15 @@
 
 use sph_core::columns::Columns;
 use sph_core::interact::{interact, interact_baseline, interact_reference};
-use sph_core::{Grid, Kind};
+use sph_core::Kind;
+
+mod stirred;
+use stirred::{stirred, Stirred};
 
 fn compare(name: &str, dp: f64) {
-    let s = scenarios::builtin::resolve(name).unwrap();
-    let built = scenarios::build::build(&s, Some(dp)).unwrap();
-    let model = &built.model;
-    let mut p = built.state.particles.clone();
-    let mut seed = 0x9e37_79b9_u64;
-    let mut rnd = || {
-        seed ^= seed << 13;
-        seed ^= seed >> 7;
-        seed ^= seed << 17;
-        (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
-    };
-    for i in 0..p.len() {
-        if p.kind[i] == Kind::Fluid {
-            p.vel[i] = [rnd() as f32, rnd() as f32 * 0.5, rnd() as f32];
-            p.rho[i] *= 1.0 + 0.01 * rnd() as f32;
-        }
-    }
-    let mut grid = Grid::new(model);
-    grid.sort(&mut p);
+    let (Stirred { model, p, grid }, mut rng) = stirred(name, dp, 0x9e37_79b9);
+    let model = &model;
+    let mut rnd = || rng.next();
     let press: Vec<f32> = p.rho.iter().map(|&r| model.eos.pressure_f32(r)).collect();
     let no_slip: Vec<[f32; 3]> = (0..p.len())
         .map(|_| [rnd() as f32, rnd() as f32, rnd() as f32])

@@ -41,6 +41,11 @@ pub struct Columns {
     pub fluid: Vec<f32>,
     /// The particle's [`Kind`] as a number, buffers as fluid.
     pub kind: Vec<u8>,
+    /// What the corrected interpolation (mDBC ghosts, buffer densities) sums over: the volume
+    /// m/ρ of the fluid proper and V(ρ − ρ0), both 0 for walls, bodies and buffers. Filled by
+    /// [`Columns::fill_sources`] only, for scenes that interpolate; empty otherwise.
+    pub src_vol: Vec<f32>,
+    pub src_vol_drho: Vec<f32>,
     len: usize,
 }
 
@@ -54,13 +59,19 @@ impl Columns {
     /// Fills the columns from the particles, their pressures and (no-slip mDBC) the wall
     /// velocity the viscous term sees, indexed like the particles, or empty.
     pub fn fill(&mut self, model: &Model, p: &Particles, press: &[f32], wall_visc: &[[f32; 3]]) {
+        self.fill_motion(model, p);
+        self.fill_state(model, p, press, wall_visc);
+    }
+
+    /// The positions, velocities and kinds: what does not change between the wall refresh and
+    /// the pair loop.
+    pub fn fill_motion(&mut self, model: &Model, p: &Particles) {
         let n = p.len();
         self.len = n;
         let o = model.domain.min;
         fill_with(&mut self.x, n, 0.0, &|i| (p.pos[i][0] - o[0]) as f32);
         fill_with(&mut self.y, n, 0.0, &|i| (p.pos[i][1] - o[1]) as f32);
         fill_with(&mut self.z, n, 0.0, &|i| (p.pos[i][2] - o[2]) as f32);
-        let mass = model.mass as f32;
         // Open-boundary buffers are fluid to their neighbours (diffusion, viscosity).
         self.kind.resize(n, 0);
         self.kind
@@ -73,10 +84,24 @@ impl Columns {
                     k => k as u8,
                 }
             });
-        let kind = &self.kind;
         fill_with(&mut self.vx, n, 0.0, &|i| p.vel[i][0]);
         fill_with(&mut self.vy, n, 0.0, &|i| p.vel[i][1]);
         fill_with(&mut self.vz, n, 0.0, &|i| p.vel[i][2]);
+    }
+
+    /// The densities, pressures and (no-slip mDBC) the wall velocity the viscous term sees,
+    /// after [`Columns::fill_motion`] of the same particles.
+    pub fn fill_state(
+        &mut self,
+        model: &Model,
+        p: &Particles,
+        press: &[f32],
+        wall_visc: &[[f32; 3]],
+    ) {
+        let n = p.len();
+        assert_eq!(n, self.len, "fill_motion first, for the same particles");
+        let mass = model.mass as f32;
+        let kind = &self.kind;
         if wall_visc.is_empty() {
             self.wx.clear();
             self.wy.clear();
@@ -101,6 +126,23 @@ impl Columns {
         fill_with(&mut self.vol, n, 0.0, &|i| mass / p.rho[i]);
         fill_with(&mut self.fluid, n, 0.0, &|i| {
             (kind[i] == FLUID) as u32 as f32
+        });
+    }
+
+    /// The corrected interpolation's sources ([`Columns::src_vol`], [`Columns::src_vol_drho`]),
+    /// after [`Columns::fill_motion`] of the same particles: the fluid's densities do not
+    /// change in the wall refresh that reads them.
+    pub fn fill_sources(&mut self, model: &Model, p: &Particles) {
+        let n = p.len();
+        assert_eq!(n, self.len, "fill_motion first, for the same particles");
+        let (mass, rho0) = (model.mass, model.rho0());
+        let vol = |i: usize| match p.kind[i] {
+            Kind::Fluid => mass / p.rho[i] as f64,
+            _ => 0.0,
+        };
+        fill_with(&mut self.src_vol, n, 0.0, &|i| vol(i) as f32);
+        fill_with(&mut self.src_vol_drho, n, 0.0, &|i| {
+            (vol(i) * (p.rho[i] as f64 - rho0)) as f32
         });
     }
 

@@ -218,6 +218,19 @@ impl Grid {
         });
     }
 
+    /// The ranges of [`Grid::for_each_range_near`] that hold a fluid particle, as a small array
+    /// (a ghost node's or a buffer point's sources: rows of walls or buffers only hold none).
+    #[inline]
+    pub fn fill_fluid_ranges_near(&self, x: [f64; 3], reach2: f64, r: &mut Ranges) {
+        r.n = 0;
+        self.for_each_range_near(x, reach2, |range, s| {
+            if self.has_fluid(range.start, range.end) {
+                r.items[r.n] = (range.start as u32, range.end as u32, s);
+                r.n += 1;
+            }
+        });
+    }
+
     /// True when any fluid particle lies in the neighbour cells of `c`.
     #[inline]
     pub fn fluid_near(&self, c: [i32; 3]) -> bool {

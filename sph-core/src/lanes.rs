@@ -176,7 +176,7 @@ fn sum<
         visc: z,
         pairs: z,
     };
-    for_each_group(c, cols, cols.pos(a), ranges, |g: Group<T>| {
+    for_each_group(c.support2, cols, cols.pos(a), ranges, |g: Group<T>| {
         pair_terms::<T, DIFFUSE, FOURTAKAS, LAMINAR, WALL>(c, rho0, &own, cols, g, &mut acc)
     });
     let g = c.gravity;
@@ -196,20 +196,21 @@ fn sum<
 /// Eight consecutive candidates of one range: their first index, offsets r = x_a − x_b (the
 /// range's periodic shift applied), r², and the mask of those before the range's end and
 /// closer than 2h.
-struct Group<T: Lane> {
-    j: usize,
-    rx: T,
-    ry: T,
-    rz: T,
-    r2: T,
-    hit: T::Mask,
+pub(crate) struct Group<T: Lane> {
+    pub j: usize,
+    pub rx: T,
+    pub ry: T,
+    pub rz: T,
+    pub r2: T,
+    pub hit: T::Mask,
 }
 
-/// Calls `f` for each group of eight candidates of `ranges` that holds one within 2h of `xa`
-/// (a group with none is passed over), in index order.
+/// Calls `f` for each group of eight candidates of `ranges` that holds one within the support
+/// (squared: `support2`) of `xa`, a position relative to the domain's origin (a group with none
+/// is passed over), in index order.
 #[inline(always)]
-fn for_each_group<T: Lane>(
-    c: &PairConsts,
+pub(crate) fn for_each_group<T: Lane>(
+    support2: f32,
     cols: &Columns,
     xa: [f32; 3],
     ranges: &Ranges,
@@ -226,7 +227,7 @@ fn for_each_group<T: Lane>(
             let rz = s(o[2]) - T::load(&cols.z, j);
             let r2 = rx * rx + ry * ry + rz * rz;
             let left = s((end - j).min(LANES) as f32);
-            let hit = r2.lt(s(c.support2)) & T::from_array(IOTA).lt(left);
+            let hit = r2.lt(s(support2)) & T::from_array(IOTA).lt(left);
             if T::any(hit) {
                 f(Group {
                     j,
@@ -364,7 +365,7 @@ fn dbc_wall<T: Lane>(c: &PairConsts, cols: &Columns, ranges: &Ranges, a: usize) 
     let va = cols.vel(a);
     let zero = s(0.0);
     let (mut drho, mut visc, mut pairs) = (zero, zero, zero);
-    for_each_group(c, cols, cols.pos(a), ranges, |g: Group<T>| {
+    for_each_group(c.support2, cols, cols.pos(a), ranges, |g: Group<T>| {
         let load = |v: &[f32]| T::load(v, g.j);
         // Fluid neighbours only, and not one at the wall particle's own place.
         let hit = g.hit & s(1e-18).lt(g.r2) & load(&cols.fluid).gt(zero);

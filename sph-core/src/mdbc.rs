@@ -3,27 +3,46 @@
 //! (a (d+1)×(d+1) moment system for ρ and ∇ρ), falling back to Shepard when the system is
 //! ill-conditioned, then extrapolates back: ρ_b = ρ_g + ∇ρ_g·(x_b − x_g).
 
+use crate::columns::Columns;
+use crate::corrected::lanes::{node_sums, NodeConsts};
 use crate::corrected::DensityMoments;
-use crate::grid::Grid;
+use crate::grid::{Grid, Ranges};
 use crate::model::{Model, WallSlip};
 use crate::particles::Particles;
 use rayon::prelude::*;
 
+/// How the ghosts' sums are taken.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Sums {
+    /// Eight candidates at a time from the columns (what runs use), on the AVX2 build where
+    /// the CPU has it.
+    Lanes,
+    /// The same on the baseline instruction set: what a CPU without AVX2 runs.
+    LanesBaseline,
+    /// One neighbour at a time in f64 from the particles: the reference.
+    Reference,
+}
+
 /// Updates density (and, unless `slip` is the wall's own velocity, the velocity seen by the
 /// fluid's viscous term, `visc_vel`) of every wall particle.
 /// `walls` holds the indices of the wall particles, `buf` is scratch of the same length, and
-/// `ghost` the mirror vectors by particle id (the model's, or with moving bodies' turned).
+/// `ghost` the mirror vectors by particle id (the model's, or with moving bodies' turned);
+/// `cols` holds the particles' motion and the corrected interpolation's sources
+/// ([`Columns::fill_motion`], [`Columns::fill_sources`]) unless `sums` is the reference.
 #[allow(clippy::too_many_arguments)]
 pub fn refresh_walls(
     model: &Model,
     ghost: &[[f32; 3]],
     grid: &Grid,
+    cols: &Columns,
     p: &mut Particles,
     walls: &[u32],
     buf: &mut Vec<[f32; 4]>,
     visc_vel: &mut Vec<[f32; 3]>,
     slip: WallSlip,
+    sums: Sums,
 ) {
+    let nc = NodeConsts::new(model, sums == Sums::Lanes);
     let mirrored = slip.mirrors();
     let rho0 = model.rho0() as f32;
     let dim3 = model.dim.n() == 3;
@@ -35,7 +54,7 @@ pub fn refresh_walls(
         buf.par_iter_mut()
             .zip(walls.par_iter())
             .with_min_len(128)
-            .for_each(|(out, &w)| {
+            .for_each_init(Ranges::default, |ranges, (out, &w)| {
                 let w = w as usize;
                 let g = ghost[p.id[w] as usize];
                 let vw = p.vel[w];
@@ -49,18 +68,19 @@ pub fn refresh_walls(
                     xw[1] + g[1] as f64,
                     xw[2] + g[2] as f64,
                 ];
-                let cell = grid.cell_of_point(xg);
-                if !grid.fluid_near(cell) {
-                    *out = [rho0, vw[0], vw[1], vw[2]];
-                    return;
-                }
-                let mut vsum = [0.0f64; 3];
-                let m = DensityMoments::gather(dim3, k, mass, grid, p, xg, |j, vol, w| {
-                    let vj = p.vel[j];
-                    for c in 0..3 {
-                        vsum[c] += vol * w * vj[c] as f64;
-                    }
-                });
+                let (m, vsum) = if sums == Sums::Reference {
+                    let mut vsum = [0.0f64; 3];
+                    let m = DensityMoments::gather(dim3, k, mass, grid, p, xg, |j, vol, w| {
+                        let vj = p.vel[j];
+                        for c in 0..3 {
+                            vsum[c] += vol * w * vj[c] as f64;
+                        }
+                    });
+                    (m, vsum)
+                } else {
+                    let n = node_sums(&nc, grid, cols, ranges, xg, mirrored);
+                    (n.moments, n.vel)
+                };
                 // ρ_b = ρ_g + ∇ρ_g·(x_b − x_g), with x_b − x_g = −g.
                 let Some(rho_g) = m.density_at([-g[0] as f64, -g[1] as f64, -g[2] as f64]) else {
                     *out = [rho0, vw[0], vw[1], vw[2]];

@@ -64,11 +64,13 @@ impl Cpu {
         &self.grid
     }
 
+    /// The mDBC wall refresh, after [`Columns::fill_motion`].
     fn refresh_walls(&mut self, model: &Model, stage: Stage, p: &mut Particles) {
         if let WallTreatment::Mdbc { slip, corrector } = model.walls {
             if stage == Stage::Corrector && !corrector {
                 return;
             }
+            self.cols.fill_sources(model, p);
             let ghost = match self.ghost.is_empty() {
                 true => &model.ghost,
                 false => &self.ghost,
@@ -77,11 +79,13 @@ impl Cpu {
                 model,
                 ghost,
                 &self.grid,
+                &self.cols,
                 p,
                 &self.walls,
                 &mut self.wall_buf,
                 &mut self.visc_vel,
                 slip,
+                mdbc::Sums::Lanes,
             );
         }
     }
@@ -128,9 +132,10 @@ impl Compute for Cpu {
     }
 
     fn forces(&mut self, model: &Model, stage: Stage, p: &mut Particles) -> Forces {
+        self.cols.fill_motion(model, p);
         self.refresh_walls(model, stage, p);
         equation_of_state(model, p, &mut self.press);
-        self.cols.fill(model, p, &self.press, &self.visc_vel);
+        self.cols.fill_state(model, p, &self.press, &self.visc_vel);
         interact(model, &self.grid, &self.cols, &mut self.deriv);
         let (dt, pairs) = dt_estimate(model, p, &self.deriv);
         Forces { dt, pairs }
@@ -202,7 +207,12 @@ impl Compute for Cpu {
     }
 
     fn open_update(&mut self, open: &OpenBoundaries, model: &Model, state: &mut State, dt: f64) {
-        open.after_step(model, state, &self.grid, dt);
+        if open.extrapolates() {
+            // The step moved the particles since the columns were filled.
+            self.cols.fill_motion(model, &state.particles);
+            self.cols.fill_sources(model, &state.particles);
+        }
+        open.after_step(model, state, &self.grid, &self.cols, dt);
     }
 
     fn read_back(&mut self, _state: &mut State) {}
@@ -218,7 +228,9 @@ impl Compute for Cpu {
 
     fn bytes_per_particle(&self, n: usize) -> f64 {
         let fixed = self.grid.start.len() * 4;
-        BYTES_PER_PARTICLE as f64 + fixed as f64 / n.max(1) as f64
+        // The corrected interpolation's two source columns, where the scene interpolates.
+        let sources = if self.cols.src_vol.is_empty() { 0 } else { 8 };
+        (BYTES_PER_PARTICLE + sources) as f64 + fixed as f64 / n.max(1) as f64
     }
 }
 

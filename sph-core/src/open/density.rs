@@ -2,34 +2,24 @@
 //! corrected interpolation mDBC uses (so a buffer carries the fluid's pressure gradient into
 //! its layers), or hydrostatic under the buffer's level.
 
-use crate::corrected::DensityMoments;
-use crate::grid::Grid;
+use crate::columns::Columns;
+use crate::corrected::lanes::{node_sums, NodeConsts};
+use crate::grid::{Grid, Ranges};
 use crate::model::Model;
-use crate::particles::Particles;
 
 /// ρ at `xb` from the fluid around `xg` (its mirror across the plane): ρ_g + ∇ρ_g·(x_b − x_g)
 /// when the moment system is well conditioned, the Shepard average otherwise, and None
-/// when no fluid is in reach.
+/// when no fluid is in reach. `cols` holds the particles' motion and sources in the order of
+/// `grid`; `ranges` is scratch.
 pub fn extrapolated(
-    model: &Model,
+    c: &NodeConsts,
     grid: &Grid,
-    p: &Particles,
+    cols: &Columns,
+    ranges: &mut Ranges,
     xg: [f64; 3],
     xb: [f64; 3],
 ) -> Option<f64> {
-    let cell = grid.cell_of_point(xg);
-    if !grid.fluid_near(cell) {
-        return None;
-    }
-    let m = DensityMoments::gather(
-        model.dim.n() == 3,
-        &model.kernel,
-        model.mass,
-        grid,
-        p,
-        xg,
-        |_, _, _| {},
-    );
+    let m = node_sums(c, grid, cols, ranges, xg, false).moments;
     m.density_at([xb[0] - xg[0], xb[1] - xg[1], xb[2] - xg[2]])
 }
 

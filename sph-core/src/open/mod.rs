@@ -24,6 +24,7 @@ pub use reads::{PointSums, Requests, ZoneReads};
 pub use update::BufferPoint;
 pub use zone::{DensityRule, LevelControl, LevelRule, VelocityRule, Zone};
 
+use crate::columns::Columns;
 use crate::grid::Grid;
 use crate::model::Model;
 use crate::particles::Kind;
@@ -208,9 +209,25 @@ impl OpenBoundaries {
 
     /// The buffer update after a step of length dt: advance the rows, convert, remove, and
     /// regenerate the buffer particles at the new time. The grid must still be the one of
-    /// the step (same particle order), as `step` leaves it.
-    pub fn after_step(&self, model: &Model, state: &mut State, grid: &Grid, dt: f64) {
-        update::regenerate(self, model, state, Some(grid), dt);
+    /// the step (same particle order), as `step` leaves it; `cols` holds the particles' motion
+    /// at the end of the step, and their sources where a zone extrapolates.
+    pub fn after_step(
+        &self,
+        model: &Model,
+        state: &mut State,
+        grid: &Grid,
+        cols: &Columns,
+        dt: f64,
+    ) {
+        update::regenerate(self, model, state, Some((grid, cols)), dt);
+    }
+
+    /// Whether a zone extrapolates its buffer's density from the fluid (the update then
+    /// needs the particles' columns with their sources, [`Columns::fill_sources`]).
+    pub fn extrapolates(&self) -> bool {
+        self.zones
+            .iter()
+            .any(|z| z.density == DensityRule::Extrapolated)
     }
 }
 

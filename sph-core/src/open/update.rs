@@ -5,7 +5,9 @@
 use super::density::{extrapolated, hydrostatic};
 use super::reads::ZoneReads;
 use super::{DensityRule, LevelRule, OpenBoundaries, OpenState, VelocityRule, Zone};
-use crate::grid::Grid;
+use crate::columns::Columns;
+use crate::corrected::lanes::NodeConsts;
+use crate::grid::{Grid, Ranges};
 use crate::model::Model;
 use crate::particles::{Kind, Particles};
 use crate::state::State;
@@ -58,12 +60,13 @@ pub(super) fn regenerate(
     ob: &OpenBoundaries,
     model: &Model,
     state: &mut State,
-    grid: Option<&Grid>,
+    near: Option<(&Grid, &Columns)>,
     dt: f64,
 ) {
+    let grid = near.map(|(g, _)| g);
     let reads = super::reads::from_grid(ob, model, grid, &state.particles, state.time);
     let points = plan(ob, model, state, &reads, dt);
-    let rho = densities(ob, model, grid, &state.particles, &points);
+    let rho = densities(ob, model, near, &points);
     let removed = remove_crossed(ob, model, &mut state.particles);
     book_removed(&mut state.open, &removed);
     let ids = assign_ids(&mut state.open, &points);
@@ -252,20 +255,20 @@ impl Rows<'_> {
 fn densities(
     ob: &OpenBoundaries,
     model: &Model,
-    grid: Option<&Grid>,
-    p: &Particles,
+    near: Option<(&Grid, &Columns)>,
     points: &[BufferPoint],
 ) -> Vec<f32> {
     let rho0 = model.rho0();
+    let nc = NodeConsts::new(model, true);
     points
         .par_iter()
         .with_min_len(64)
-        .map(|q| {
+        .map_init(Ranges::default, |ranges, q| {
             let zone = &ob.zones[q.zone];
             let hyd = hydrostatic(model, q.level, q.x[2]);
-            let r = match (zone.density, grid) {
-                (DensityRule::Extrapolated, Some(g)) => {
-                    extrapolated(model, g, p, q.mirror, q.x).map_or(hyd, |r| r.max(rho0))
+            let r = match (zone.density, near) {
+                (DensityRule::Extrapolated, Some((g, cols))) => {
+                    extrapolated(&nc, g, cols, ranges, q.mirror, q.x).map_or(hyd, |r| r.max(rho0))
                 }
                 _ => hyd,
             };

@@ -112,7 +112,7 @@ pub const CASE_LEVEL: Case = Case {
     title: "Inlet level control keeps the mean level",
     reference: "mass conservation: still water's depth",
     page: "waves.md",
-    fast: "dp 0.05 m, H = 0.12 m, CFL 0.4, 17.2 s; volume level within 1 mm over 10 periods, halves within 1 mm, water within 0.5%",
+    fast: "dp 0.05 m, H = 0.12 m, CFL 0.4, 17.2 s; volume level within 2 mm over 10 periods, halves within 2.5 mm, water within 0.75% (1.5 times the round-off scatter)",
     full: "dp 0.05 m, CFL 0.2, 17.2 s (10 periods); the same bounds",
     run: level_control,
 };
@@ -282,7 +282,14 @@ fn level_control(tier: Tier) -> CaseReport {
     let Some(rep) = super::analysed(&mut c, &dir) else {
         return c.finish();
     };
-    super::books(&mut c, &r, Some(0.5));
+    // The bounds cover the scatter that f32 round-off alone makes in this 17.2 s flume at dp
+    // 0.05 m: eight runs whose corrected-interpolation sums differed only in rounding (their
+    // density offset moved by up to 2.3 kg/m³) gave window means of −1.34 to +0.01 mm, halves
+    // differing by −1.23 to +1.66 mm and the fluid +0.05 to +0.50% over its start. The bounds
+    // are 1.5 times the widest of them. Without the control the window mean is −8.3 mm and the
+    // fluid 1.0% short by 9 s, so the mean and the books still tell the control's work apart;
+    // the drift alone (−2.6 mm without it) does so only barely at this resolution.
+    super::books(&mut c, &r, Some(0.75));
     let Some(l) = rep.levels.first() else {
         c.error("the volume gauge was not analysed");
         return c.finish();
@@ -297,13 +304,13 @@ fn level_control(tier: Tier) -> CaseReport {
         "volume level over the whole periods against still water",
         1e3 * l.drift,
         "mm",
-        Bound::Abs(1.0),
+        Bound::Abs(2.0),
     );
     c.figure(
         "later half of the periods less the earlier half",
         1e3 * l.half_change(),
         "mm",
-        Bound::Abs(1.0),
+        Bound::Abs(2.5),
     );
     books_close_and_the_control_reads_them(&mut c, series(&r, "books"), 1.2);
     c.finish()

@@ -2,11 +2,15 @@
 //! English et al. 2022): a (d+1)×(d+1) moment system for ρ and ∇ρ at a node, from the fluid
 //! around it, so that a linear density field is reproduced exactly even where the kernel
 //! support is cut by a wall or an open boundary. mDBC's wall ghosts and the open-boundary
-//! buffers both extrapolate with it.
+//! buffers both extrapolate with it, their sums taken eight neighbours at a time ([`lanes`]);
+//! the f64 gather here, one neighbour at a time, is the lanes' reference and what the gauges
+//! and transducers read with.
 
 use crate::grid::Grid;
 use crate::kernel::Wendland;
 use crate::particles::{Kind, Particles};
+
+pub(crate) mod lanes;
 
 /// Below this |det| the corrected system is treated as singular (partial kernel support near a
 /// free surface or a corner) and the Shepard average is used. The matrix is dimensionless
@@ -14,10 +18,14 @@ use crate::particles::{Kind, Particles};
 const DET_LIMIT: f64 = 1e-3;
 
 /// The moments Σ V W, Σ V r W, Σ V ∇W, Σ V ∇W ⊗ r and the right-hand sides Σ V ρ W,
-/// Σ V ρ ∇W, gathered over the fluid neighbours of one node.
+/// Σ V ρ ∇W (ρ measured from an offset), gathered over the fluid neighbours of one node.
 pub(crate) struct DensityMoments {
     a: [[f64; 4]; 4],
     b: [f64; 4],
+    /// The density the right-hand sides are measured from: they hold Σ V (ρ − offset) W and
+    /// Σ V (ρ − offset) ∇W, so that f32 sums keep the small variations of ρ (the solution
+    /// for a constant field is exactly that constant, so the offset adds back to ρ).
+    offset: f64,
     /// Components used: (x, z) in 2-D, (x, y, z) in 3-D.
     comps: &'static [usize],
 }
@@ -27,7 +35,19 @@ impl DensityMoments {
         Self {
             a: [[0.0; 4]; 4],
             b: [0.0; 4],
-            comps: if dim3 { &[0, 1, 2] } else { &[0, 2] },
+            offset: 0.0,
+            comps: comps(dim3),
+        }
+    }
+
+    /// The moments from their sums (`a`, `b` over the components of [`comps`]), the
+    /// right-hand sides measured from `offset`.
+    pub(crate) fn from_sums(dim3: bool, a: [[f64; 4]; 4], b: [f64; 4], offset: f64) -> Self {
+        Self {
+            a,
+            b,
+            offset,
+            comps: comps(dim3),
         }
     }
 
@@ -67,9 +87,8 @@ impl DensityMoments {
         }
     }
 
-    /// Gathers the fluid within the kernel support of `xg`, whose cell `cell` the caller has
-    /// found to have fluid near it; `each(j, V_j, W)` sees every neighbour too (mDBC averages
-    /// the fluid velocity with the same weights).
+    /// Gathers the fluid within the kernel support of `xg` in f64; `each(j, V_j, W)` sees
+    /// every neighbour too (mDBC averages the fluid velocity with the same weights).
     pub(crate) fn gather(
         dim3: bool,
         k: &Wendland,
@@ -99,18 +118,21 @@ impl DensityMoments {
             return None;
         }
         let n = self.comps.len() + 1;
-        Some(match solve(&self.a, &self.b, n) {
-            Some(sol) => {
-                sol[0]
-                    + self
-                        .comps
-                        .iter()
-                        .enumerate()
-                        .map(|(ci, &c)| sol[ci + 1] * d[c])
-                        .sum::<f64>()
-            }
-            None => self.b[0] / self.a[0][0],
-        })
+        Some(
+            self.offset
+                + match solve(&self.a, &self.b, n) {
+                    Some(sol) => {
+                        sol[0]
+                            + self
+                                .comps
+                                .iter()
+                                .enumerate()
+                                .map(|(ci, &c)| sol[ci + 1] * d[c])
+                                .sum::<f64>()
+                    }
+                    None => self.b[0] / self.a[0][0],
+                },
+        )
     }
 }
 
@@ -150,91 +172,9 @@ pub(crate) fn velocity_at(
     Some([u?, v?, w?])
 }
 
-/// Neighbours gathered before their kernel values are evaluated together.
-const BLOCK: usize = 64;
-
-/// A block of one node's fluid neighbours: their indices, offsets r, r² and densities in, the
-/// volumes and kernel values out.
-struct Near {
-    n: usize,
-    j: [u32; BLOCK],
-    r: [[f64; 3]; BLOCK],
-    r2: [f64; BLOCK],
-    rho: [f64; BLOCK],
-    vol: [f64; BLOCK],
-    w: [f64; BLOCK],
-    f: [f64; BLOCK],
-}
-
-impl Near {
-    fn new() -> Self {
-        Near {
-            n: 0,
-            j: [0; BLOCK],
-            r: [[0.0; 3]; BLOCK],
-            r2: [0.0; BLOCK],
-            rho: [0.0; BLOCK],
-            vol: [0.0; BLOCK],
-            w: [0.0; BLOCK],
-            f: [0.0; BLOCK],
-        }
-    }
-
-    /// Evaluates the block's kernel values and volumes, then hands each neighbour to `each`
-    /// in the order it was gathered.
-    fn flush(
-        &mut self,
-        k: &Wendland,
-        mass: f64,
-        avx2: bool,
-        each: &mut impl FnMut(usize, f64, f64, f64, [f64; 3]),
-    ) {
-        #[cfg(target_arch = "x86_64")]
-        if avx2 {
-            // SAFETY: `avx2` comes from `lanes::has_avx2`, which asked the CPU.
-            unsafe { self.evaluate_avx2(k, mass) };
-        } else {
-            self.evaluate(k, mass);
-        }
-        #[cfg(not(target_arch = "x86_64"))]
-        {
-            let _ = avx2;
-            self.evaluate(k, mass);
-        }
-        for i in 0..self.n {
-            each(
-                self.j[i] as usize,
-                self.vol[i],
-                self.w[i],
-                self.f[i],
-                self.r[i],
-            );
-        }
-        self.n = 0;
-    }
-
-    /// The square roots and divisions of the whole block in vector instructions: one at a
-    /// time they held the scalar loop up (each result waited on before the next began). IEEE
-    /// square root, division and unfused products give the same bits in any width.
-    #[inline(always)]
-    fn evaluate(&mut self, k: &Wendland, mass: f64) {
-        for i in 0..BLOCK {
-            let (w, f) = k.w_and_f(self.r2[i].sqrt() / k.h);
-            self.w[i] = w;
-            self.f[i] = f;
-            self.vol[i] = mass / self.rho[i];
-        }
-    }
-
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
-    unsafe fn evaluate_avx2(&mut self, k: &Wendland, mass: f64) {
-        self.evaluate(k, mass)
-    }
-}
-
 /// Calls `each(j, V_j, W, F, r)` for every fluid particle j within the kernel support of
-/// `xg` (r = x_j − xg, periodic images included; ∇W = F r), in index order.
+/// `xg` (r = x_j − xg, periodic images included; ∇W = F r), in index order, in f64: the
+/// reference the lanes ([`lanes`]) are checked against, and what gauges read with.
 fn for_fluid_near(
     k: &Wendland,
     mass: f64,
@@ -243,8 +183,6 @@ fn for_fluid_near(
     xg: [f64; 3],
     mut each: impl FnMut(usize, f64, f64, f64, [f64; 3]),
 ) {
-    let avx2 = crate::lanes::has_avx2();
-    let mut near = Near::new();
     grid.for_each_range_near(xg, k.support2, |range, s| {
         // Rows of wall or buffer particles only (a bed, a body's interior) hold no neighbour.
         if !grid.has_fluid(range.start, range.end) {
@@ -261,23 +199,22 @@ fn for_fluid_near(
                 xj[2] + s[2] - xg[2],
             ];
             let r2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
-            // Branches, unlike the pair loop's filter: the rows run in cell order, so the
-            // kind and distance tests are well predicted (a branch-free push measured slower).
             if r2 >= k.support2 {
                 continue;
             }
-            let i = near.n;
-            near.j[i] = j as u32;
-            near.r[i] = r;
-            near.r2[i] = r2;
-            near.rho[i] = p.rho[j] as f64;
-            near.n += 1;
-            if near.n == BLOCK {
-                near.flush(k, mass, avx2, &mut each);
-            }
+            let (w, f) = k.w_and_f(r2.sqrt() / k.h);
+            each(j, mass / p.rho[j] as f64, w, f, r);
         }
     });
-    near.flush(k, mass, avx2, &mut each);
+}
+
+/// The components a node's moments use: (x, z) in 2-D, (x, y, z) in 3-D.
+fn comps(dim3: bool) -> &'static [usize] {
+    if dim3 {
+        &[0, 1, 2]
+    } else {
+        &[0, 2]
+    }
 }
 
 /// Solves the leading n×n system by Gaussian elimination with partial pivoting on a copy;
