@@ -3,7 +3,8 @@
 //! memory of a run. Answers at once for any scene, so a scene that cannot fit is refused before
 //! anything is allocated.
 
-use crate::scene::{Scene, Wall};
+use crate::scene::{Scene, Slip, Wall, WallKind};
+use crate::scene_open::BufferDensity;
 use crate::validate::SceneError;
 
 /// One item of a scene and the particles it makes.
@@ -54,12 +55,16 @@ impl Estimate {
             .iter()
             .fold(0u128, |s, p| s.saturating_add(p.particles));
         let cells = grid_cells(scene);
-        let per = sph_core::cpu::BYTES_PER_PARTICLE as f64;
+        let boundary = parts
+            .iter()
+            .filter(|p| p.field.starts_with("walls") || p.field.starts_with("bodies"))
+            .fold(0u128, |s, p| s.saturating_add(p.particles));
+        let (per, per_boundary) = held_per_particle(scene);
         Estimate {
             parts,
             particles,
             cells,
-            bytes: particles as f64 * per + cells * 4.0,
+            bytes: particles as f64 * per + boundary as f64 * per_boundary + cells * 4.0,
         }
     }
 
@@ -333,6 +338,32 @@ fn domain(scene: &Scene) -> ([f64; 3], [f64; 3]) {
     }
 }
 
+/// Bytes the CPU backend holds per particle, and per wall or body particle on top
+/// (`sph_core::Cpu::bytes_per_particle` once a run has filled its buffers): the corrected
+/// interpolation's two source columns where mDBC or an extrapolating buffer interpolates,
+/// no-slip or free-slip walls' mirrored velocities (per particle and as columns), and per
+/// boundary particle its index and mDBC's scratch.
+fn held_per_particle(scene: &Scene) -> (f64, f64) {
+    let mdbc = scene.physics.walls == WallKind::Mdbc;
+    let extrapolates = scene
+        .inlet
+        .as_ref()
+        .is_some_and(|z| z.density == BufferDensity::Extrapolated)
+        || scene
+            .outlet
+            .as_ref()
+            .is_some_and(|z| z.density == BufferDensity::Extrapolated);
+    let mut per = sph_core::cpu::BYTES_PER_PARTICLE;
+    if mdbc || extrapolates {
+        per += 8;
+    }
+    if mdbc && scene.physics.mdbc_slip != Slip::WallVelocity {
+        per += 24;
+    }
+    let per_boundary = if mdbc { 4 + 16 } else { 4 };
+    (per as f64, per_boundary as f64)
+}
+
 /// Cells of the neighbour grid (cell width 2h/REACH) over the scene's domain.
 fn grid_cells(scene: &Scene) -> f64 {
     let dim = scene.dim as usize;
@@ -508,20 +539,28 @@ mod tests {
         assert!(t0.elapsed().as_secs_f64() < 0.1, "{:?}", t0.elapsed());
     }
 
-    /// The estimate's memory is the build's: the particles times the bytes each holds, and the
-    /// grid's cells, within 10% of what a built run holds.
+    /// The estimate's memory is the run's: the particles times the bytes each holds, and the
+    /// grid's cells, within 10% of what a built run holds once a step has filled its buffers,
+    /// with DBC walls and with no-slip mDBC walls (which hold 20% more).
     #[test]
     fn the_memory_estimate_matches_a_built_scene() {
-        let scene = cube(1.0, 0.05);
-        let e = Estimate::of(&scene);
-        let b = crate::build::build(&scene, None).unwrap();
-        let cpu = sph_core::Cpu::new(&b.model);
-        let n = b.state.particles.len();
-        let built = sph_core::Compute::bytes_per_particle(&cpu, n) * n as f64;
-        assert!(
-            (e.bytes / built - 1.0).abs() < 0.1,
-            "{} vs {built}",
-            e.bytes
-        );
+        use crate::scene::{Slip, WallKind};
+        for walls in [WallKind::Dbc, WallKind::Mdbc] {
+            let mut scene = cube(1.0, 0.05);
+            scene.physics.walls = walls;
+            scene.physics.mdbc_slip = Slip::NoSlip;
+            let e = Estimate::of(&scene);
+            let b = crate::build::build(&scene, None).unwrap();
+            let (model, mut state) = (b.model, b.state);
+            let mut cpu = sph_core::Cpu::new(&model);
+            sph_core::step(&model, &mut state, &mut cpu, None).unwrap();
+            let n = state.particles.len();
+            let built = sph_core::Compute::bytes_per_particle(&cpu, n) * n as f64;
+            assert!(
+                (e.bytes / built - 1.0).abs() < 0.1,
+                "{walls:?}: {} vs {built}",
+                e.bytes
+            );
+        }
     }
 }

@@ -227,10 +227,16 @@ impl Compute for Cpu {
     }
 
     fn bytes_per_particle(&self, n: usize) -> f64 {
-        let fixed = self.grid.start.len() * 4;
-        // The corrected interpolation's two source columns, where the scene interpolates.
-        let sources = if self.cols.src_vol.is_empty() { 0 } else { 8 };
-        (BYTES_PER_PARTICLE + sources) as f64 + fixed as f64 / n.max(1) as f64
+        // What only some scenes hold, as it is held: the corrected interpolation's two source
+        // columns, no-slip walls' mirrored velocities (by particle and as columns), mDBC's
+        // scratch per wall particle and the walls' index lists; and the grid's cell table.
+        let held = 4 * (self.cols.src_vol.len() + self.cols.src_vol_drho.len())
+            + 4 * 3 * self.cols.wx.len()
+            + 12 * self.visc_vel.len()
+            + 16 * self.wall_buf.len()
+            + 4 * (self.walls.len() + self.body_idx.len())
+            + 4 * self.grid.start.len();
+        BYTES_PER_PARTICLE as f64 + held as f64 / n.max(1) as f64
     }
 }
 
