@@ -401,7 +401,7 @@ mod tests {
                 &mut vec![],
                 &mut vec![],
                 sph_core::WallSlip::NoSlip,
-                sph_core::mdbc::Sums::Lanes,
+                sph_core::mdbc::Sums::Lanes(sph_core::Isa::detect()),
             );
             step(&model, &mut state, &mut s, None).unwrap();
             let changed = walls

@@ -6,8 +6,7 @@
 //! velocities, densities ±0.5%) so that the interpolation has a gradient to extrapolate and the
 //! mirrored velocities a flow to mirror; each slip rule is run.
 //!
-//! The lanes' baseline build (what a CPU without AVX2 runs) gives the same bits as the AVX2
-//! build. Against the reference, the lanes sum V, V(ρ − ρ0) and the moments in f32 (the
+//! Every build of the lanes the CPU can run (baseline, AVX2, AVX-512) gives the same bits. Against the reference, the lanes sum V, V(ρ − ρ0) and the moments in f32 (the
 //! eight lanes then added in f64), and read positions in f32 relative to the domain's origin as
 //! the pair loop does. Bounds: each wall density within 2.5e-4 kg/m³ (4 ulp of an f32 density
 //! near ρ0; the stirring moves the fluid's densities by ±5 kg/m³, so the bound is 5e-5 of
@@ -16,7 +15,7 @@
 
 use sph_core::columns::Columns;
 use sph_core::mdbc::{refresh_walls, Sums};
-use sph_core::{Kind, WallSlip};
+use sph_core::{Isa, Kind, WallSlip};
 
 mod stirred;
 use stirred::{stirred, Stirred};
@@ -55,13 +54,15 @@ fn compare(name: &str, dp: f64) {
             );
             (q.rho, visc)
         };
-        let (rho_l, visc_l) = run(Sums::Lanes);
-        let (rho_b, visc_b) = run(Sums::LanesBaseline);
+        let (rho_l, visc_l) = run(Sums::Lanes(Isa::detect()));
+        for isa in Isa::available() {
+            let (rho_b, visc_b) = run(Sums::Lanes(isa));
+            assert!(
+                rho_l == rho_b && visc_l == visc_b,
+                "{name} {slip:?}: the {isa:?} build gives other bits"
+            );
+        }
         let (rho_r, visc_r) = run(Sums::Reference);
-        assert!(
-            rho_l == rho_b && visc_l == visc_b,
-            "{name} {slip:?}: the baseline build gives other bits"
-        );
         let (mut worst_r, mut worst_v, mut raised) = (0.0f32, 0.0f32, 0);
         for &w in &walls {
             let w = w as usize;

@@ -1,11 +1,12 @@
-//! The eight-lane pair loop (sph_core::lanes, what every run uses) against the one-pair-at-a-
+//! The pair loop in lanes (sph_core::lanes, what every run uses) against the one-pair-at-a-
 //! time reference loop (`sph_core::interact::interact_reference`) on a dam break (2-D, mDBC),
 //! the wave flume (2-D, open-boundary buffers, mDBC), the 3-D bench (DBC) and the Kleefsman
 //! box (3-D, mDBC), the fluid stirred (random velocities, densities ±0.5%) so that every term
 //! works, with and without a no-slip wall velocity.
 //!
-//! The loop's baseline build (SSE2), what a CPU without AVX2 runs, gives the same bits as the
-//! AVX2 build. Both loops evaluate each pair with the same f32 operations; the lanes add them in
+//! Every build of the loop the CPU can run gives the same bits: the baseline (SSE2, what a CPU
+//! without AVX2 runs), AVX2 and AVX-512 (sixteen lanes added into the same eight sums). Both
+//! loops evaluate each pair with the same f32 operations; the lanes add them in
 //! another order (eight running sums, then a fixed tree). Bounds: the pair counts and the
 //! viscous dt term (a maximum, exact in any order) identical; the acceleration within 1e-5 of
 //! its terms' size |a − g| + |g|, dρ/dt within 1e-5 of its RMS over the fluid, a DBC wall's
@@ -14,7 +15,8 @@
 //! own size is no scale for the round-off).
 
 use sph_core::columns::Columns;
-use sph_core::interact::{interact, interact_baseline, interact_reference};
+use sph_core::interact::{interact, interact_on, interact_reference};
+use sph_core::Isa;
 use sph_core::Kind;
 
 mod stirred;
@@ -32,14 +34,14 @@ fn compare(name: &str, dp: f64) {
     for (walls, visc) in [("walls' own velocity", &[][..]), ("no-slip", &no_slip[..])] {
         let mut cols = Columns::default();
         cols.fill(model, &p, &press, visc);
-        let (mut lanes, mut baseline, mut reference) = (vec![], vec![], vec![]);
+        let (mut lanes, mut reference) = (vec![], vec![]);
         interact(model, &grid, &cols, &mut lanes);
-        interact_baseline(model, &grid, &cols, &mut baseline);
+        for isa in Isa::available() {
+            let mut other = vec![];
+            interact_on(model, &grid, &cols, &mut other, isa);
+            assert!(lanes == other, "{name}: the {isa:?} build gives other bits");
+        }
         interact_reference(model, &grid, &cols, &mut reference);
-        assert!(
-            lanes == baseline,
-            "{name}: the baseline build gives other bits"
-        );
         let fluid_of = |i: usize| matches!(p.kind[i], Kind::Fluid | Kind::Buffer);
         let sq: Vec<f64> = (0..p.len())
             .filter(|&i| fluid_of(i))
@@ -87,8 +89,8 @@ fn compare(name: &str, dp: f64) {
         println!(
             "{name} ({walls}): {fluid} fluid particles, acceleration within {worst_a:.1e}, \
              dρ/dt within {worst_d:.1e} of their scales, walls' dρ/dt within {worst_w:.1e}; \
-             {} and baseline identical",
-            sph_core::lanes::isa()
+             builds {:?} identical",
+            Isa::available()
         );
         assert!(worst_a <= 1e-5, "{name}: acceleration {worst_a:.2e}");
         assert!(worst_d <= 1e-5, "{name}: dρ/dt {worst_d:.2e}");

@@ -11,9 +11,10 @@ use crate::model::Model;
 use crate::particles::{Kind, Particles};
 use rayon::prelude::*;
 
-/// Entries past the last particle in every array, so that a full lane load that starts at any
-/// particle stays in bounds (the loop masks the lanes past a range's end).
-pub const PAD: usize = 8;
+/// Entries past the last particle in every array, so that a full lane load (up to sixteen
+/// lanes) that starts at any particle stays in bounds (the loop masks the lanes past a range's
+/// end).
+pub const PAD: usize = 16;
 
 /// The neighbour data of every particle, field by field, each array [`PAD`] longer than the
 /// particle count.

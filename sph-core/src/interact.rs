@@ -6,6 +6,7 @@
 use crate::columns::{Columns, BODY, FLUID};
 use crate::eos::Eos;
 use crate::grid::{Grid, Ranges};
+use crate::isa::Isa;
 use crate::model::{Diffusion, Model, WallTreatment};
 use crate::particles::Particles;
 
@@ -150,30 +151,28 @@ pub fn pack(model: &Model, p: &Particles, press: &[f32], out: &mut Vec<Packed>) 
 /// viscosity, no gravity): m·a summed over a body is the fluid force on it. Each pair term is
 /// the negative of the fluid particle's, so the force balances the fluid's momentum change.
 pub fn interact(model: &Model, grid: &Grid, cols: &Columns, out: &mut Vec<Deriv>) {
-    interact_with(model, grid, cols, out, Loop::Lanes);
+    interact_with(model, grid, cols, out, Loop::Lanes(Isa::detect()));
 }
 
 /// [`interact`] with the fluid's pairs one at a time in neighbour order: the reference the
-/// eight-lane loop ([`crate::lanes`]) is checked against, within f32 round-off.
+/// lanes ([`crate::lanes`]) are checked against, within f32 round-off.
 pub fn interact_reference(model: &Model, grid: &Grid, cols: &Columns, out: &mut Vec<Deriv>) {
     interact_with(model, grid, cols, out, Loop::OneAtATime);
 }
 
-/// [`interact`] on the baseline instruction set (SSE2 on x86-64) even where the CPU has AVX2:
-/// what a CPU without AVX2 runs, the same bits.
-pub fn interact_baseline(model: &Model, grid: &Grid, cols: &Columns, out: &mut Vec<Deriv>) {
-    interact_with(model, grid, cols, out, Loop::LanesBaseline);
+/// [`interact`] on build `isa` (one of [`Isa::available`]) whatever the CPU's widest: every
+/// build gives the same bits.
+pub fn interact_on(model: &Model, grid: &Grid, cols: &Columns, out: &mut Vec<Deriv>, isa: Isa) {
+    interact_with(model, grid, cols, out, Loop::Lanes(isa));
 }
 
 #[derive(Clone, Copy, PartialEq)]
 enum Loop {
-    Lanes,
-    LanesBaseline,
+    Lanes(Isa),
     OneAtATime,
 }
 
 fn interact_with(model: &Model, grid: &Grid, cols: &Columns, out: &mut Vec<Deriv>, how: Loop) {
-    let avx2 = how == Loop::Lanes && crate::lanes::has_avx2();
     let c = PairConsts::new(model);
     let rho0 = model.rho0() as f32;
     out.resize(cols.len(), Deriv::default());
@@ -195,15 +194,15 @@ fn interact_with(model: &Model, grid: &Grid, cols: &Columns, out: &mut Vec<Deriv
                         .iter()
                         .any(|r| grid.has_fluid(r.0 as usize, r.1 as usize))
                 };
-                *d = match cols.kind[a] {
-                    FLUID if how != Loop::OneAtATime => {
-                        crate::lanes::fluid_sum(avx2, &c, rho0, cols, ranges, a)
+                *d = match (cols.kind[a], how) {
+                    (FLUID, Loop::Lanes(isa)) => {
+                        crate::lanes::fluid_sum(isa, &c, rho0, cols, ranges, a)
                     }
-                    FLUID => pair_sum::<false>(&c, rho0, cols, ranges, a),
-                    BODY if near_fluid() => pair_sum::<true>(&c, rho0, cols, ranges, a),
-                    BODY => Deriv::default(),
-                    _ if c.dbc && near_fluid() && how != Loop::OneAtATime => {
-                        crate::lanes::dbc_wall_sum(avx2, &c, cols, ranges, a)
+                    (FLUID, _) => pair_sum::<false>(&c, rho0, cols, ranges, a),
+                    (BODY, _) if near_fluid() => pair_sum::<true>(&c, rho0, cols, ranges, a),
+                    (BODY, _) => Deriv::default(),
+                    (_, Loop::Lanes(isa)) if c.dbc && near_fluid() => {
+                        crate::lanes::dbc_wall_sum(isa, &c, cols, ranges, a)
                     }
                     _ if c.dbc && near_fluid() => dbc_wall(&c, cols, ranges, a),
                     _ => Deriv::default(),

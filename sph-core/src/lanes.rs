@@ -1,4 +1,5 @@
-//! The fluid particles' pair sums eight candidates at a time, the hot loop of every run.
+//! The fluid particles' pair sums eight (or sixteen) candidates at a time, the hot loop of
+//! every run.
 //!
 //! A cell range of candidates is a run of consecutive particles in the grid's order, and the
 //! neighbour data are held field by field ([`Columns`]), so eight candidates are read with one
@@ -10,10 +11,12 @@
 //! particle's 5 × 5 × 5 cells lie within 2h in 3-D, half in 2-D, and loading and evaluating a
 //! lane cost less than picking the neighbours out did (3.6× in 3-D, measured).
 //!
-//! The lanes are [`crate::v8`]'s: AVX instructions in the build chosen at run time where the
-//! CPU has AVX2 ([`isa`]), an eight-element loop per operation on any other CPU (the compiler
-//! vectorises what it can; written as plain loops throughout, the AVX2 build came out scalar
-//! or in 4-wide pieces). Nothing is fused or reassociated, so the two builds give the same bits
+//! The lanes are [`crate::v8`]'s and [`crate::v16`]'s, in the build chosen at run time
+//! ([`Isa`]): sixteen lanes in AVX-512 registers where the CPU has AVX-512, eight in AVX
+//! registers where it has AVX2, an eight-element loop per operation on any other CPU (the
+//! compiler vectorises what it can; written as plain loops throughout, the AVX2 build came out
+//! scalar or in 4-wide pieces). Nothing is fused or reassociated, and sixteen lanes are added
+//! into the same eight sums, low half then high half, so every build gives the same bits
 //! (scenarios/tests/pair_lanes.rs checks it), and any thread count does too; against the
 //! one-pair-at-a-time loop ([`crate::interact::interact_reference`]) the sums differ by their
 //! order only, f32 round-off.
@@ -22,43 +25,18 @@ use crate::columns::Columns;
 use crate::grid::Ranges;
 use crate::interact::{Deriv, PairConsts};
 
-use crate::v8::{Lane, LANES, V8};
+use crate::isa::Isa;
+use crate::v8::{Lane, Lane8, V8};
 
-/// Lane l's index.
-const IOTA: [f32; LANES] = [0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0];
-
-/// The instruction set the pair sums run on, for the bench's report.
+/// The instruction set the lane loops run on, for the bench's report.
 pub fn isa() -> &'static str {
-    #[cfg(target_arch = "x86_64")]
-    {
-        if std::arch::is_x86_feature_detected!("avx2") {
-            return "avx2 (8 lanes)";
-        }
-        "sse2 (8 lanes as 2 × 4)"
-    }
-    #[cfg(not(target_arch = "x86_64"))]
-    {
-        "the target's baseline (8 lanes)"
-    }
+    Isa::detect().name()
 }
 
-/// Whether the CPU runs the AVX2 build of the loop (asked once per interaction pass).
-pub fn has_avx2() -> bool {
-    #[cfg(target_arch = "x86_64")]
-    {
-        std::arch::is_x86_feature_detected!("avx2")
-    }
-    #[cfg(not(target_arch = "x86_64"))]
-    {
-        false
-    }
-}
-
-/// A fluid particle's pair sums (see [`crate::interact::interact`]), on the AVX2 build where
-/// `avx2` (from [`has_avx2`]).
+/// A fluid particle's pair sums (see [`crate::interact::interact`]) on build `isa`.
 #[inline(always)]
 pub fn fluid_sum(
-    avx2: bool,
+    isa: Isa,
     c: &PairConsts,
     rho0: f32,
     cols: &Columns,
@@ -67,41 +45,56 @@ pub fn fluid_sum(
 ) -> Deriv {
     let args = (c, rho0, cols, ranges, a);
     match (c.diff != 0.0, c.fourtakas, c.four_nu != 0.0) {
-        (false, _, false) => build::<false, false, false>(avx2, args),
-        (false, _, true) => build::<false, false, true>(avx2, args),
-        (true, false, false) => build::<true, false, false>(avx2, args),
-        (true, false, true) => build::<true, false, true>(avx2, args),
-        (true, true, false) => build::<true, true, false>(avx2, args),
-        (true, true, true) => build::<true, true, true>(avx2, args),
+        (false, _, false) => build::<false, false, false>(isa, args),
+        (false, _, true) => build::<false, false, true>(isa, args),
+        (true, false, false) => build::<true, false, false>(isa, args),
+        (true, false, true) => build::<true, false, true>(isa, args),
+        (true, true, false) => build::<true, true, false>(isa, args),
+        (true, true, true) => build::<true, true, true>(isa, args),
     }
 }
 
 type Args<'a> = (&'a PairConsts, f32, &'a Columns, &'a Ranges, usize);
 
-/// [`sum`] on the AVX2 or the baseline build, with or without no-slip wall velocities.
+/// [`sum`] on build `isa`, with or without no-slip wall velocities.
 #[inline(always)]
 fn build<const DIFFUSE: bool, const FOURTAKAS: bool, const LAMINAR: bool>(
-    avx2: bool,
+    isa: Isa,
     args: Args,
 ) -> Deriv {
     let wall = args.2.has_wall_velocity();
-    #[cfg(target_arch = "x86_64")]
-    if avx2 {
-        // SAFETY: `avx2` comes from `has_avx2`, which asked the CPU.
-        return unsafe {
+    macro_rules! run {
+        ($f:ident) => {
             if wall {
-                sum_avx2::<DIFFUSE, FOURTAKAS, LAMINAR, true>(args)
+                $f::<DIFFUSE, FOURTAKAS, LAMINAR, true>(args)
             } else {
-                sum_avx2::<DIFFUSE, FOURTAKAS, LAMINAR, false>(args)
+                $f::<DIFFUSE, FOURTAKAS, LAMINAR, false>(args)
             }
         };
     }
-    let _ = avx2;
-    if wall {
-        sum_any::<DIFFUSE, FOURTAKAS, LAMINAR, true>(args)
-    } else {
-        sum_any::<DIFFUSE, FOURTAKAS, LAMINAR, false>(args)
+    match isa {
+        // SAFETY: `isa` comes from `Isa`, which asked the CPU.
+        #[cfg(target_arch = "x86_64")]
+        Isa::Avx512 => unsafe { run!(sum_avx512) },
+        #[cfg(target_arch = "x86_64")]
+        Isa::Avx2 => unsafe { run!(sum_avx2) },
+        _ => run!(sum_any),
     }
+}
+
+/// [`sum`] built for AVX-512 (16 lanes in one register).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f")]
+#[inline(never)]
+unsafe fn sum_avx512<
+    const DIFFUSE: bool,
+    const FOURTAKAS: bool,
+    const LAMINAR: bool,
+    const WALL: bool,
+>(
+    args: Args,
+) -> Deriv {
+    sum::<crate::v16::A16, DIFFUSE, FOURTAKAS, LAMINAR, WALL>(args)
 }
 
 /// [`sum`] built for AVX2 (8 lanes in one register).
@@ -166,7 +159,7 @@ fn sum<
         p_r: cols.p_r[a],
         inv_rho: cols.inv_rho[a],
     };
-    let z = T::splat(0.0);
+    let z = T::Sum::splat(0.0);
     let mut acc = Acc {
         ax: z,
         ay: z,
@@ -226,8 +219,8 @@ pub(crate) fn for_each_group<T: Lane>(
             let ry = s(o[1]) - T::load(&cols.y, j);
             let rz = s(o[2]) - T::load(&cols.z, j);
             let r2 = rx * rx + ry * ry + rz * rz;
-            let left = s((end - j).min(LANES) as f32);
-            let hit = r2.lt(s(support2)) & T::from_array(IOTA).lt(left);
+            let left = s((end - j).min(T::WIDTH) as f32);
+            let hit = r2.lt(s(support2)) & T::iota().lt(left);
             if T::any(hit) {
                 f(Group {
                     j,
@@ -238,7 +231,7 @@ pub(crate) fn for_each_group<T: Lane>(
                     hit,
                 });
             }
-            j += LANES;
+            j += T::WIDTH;
         }
     }
 }
@@ -273,13 +266,13 @@ fn pair_terms<
         r2,
         hit,
     }: Group<T>,
-    acc: &mut Acc<T>,
+    acc: &mut Acc<T::Sum>,
 ) {
     let s = T::splat;
     let load = |v: &[f32]| T::load(v, j);
     let zero = s(0.0);
     // The particle itself (r = 0) adds nothing to any sum; it is not a pair.
-    acc.pairs = acc.pairs + T::select(hit & r2.gt(zero), s(1.0), zero);
+    acc.pairs = T::select(hit & r2.gt(zero), s(1.0), zero).add_to(acc.pairs);
     let (vxb, vyb, vzb) = (load(&cols.vx), load(&cols.vy), load(&cols.vz));
     // A masked lane's F is 0, and so is every term below that it multiplies.
     let f = kernel_f(c, r2, hit);
@@ -287,7 +280,7 @@ fn pair_terms<
     let vr = vx * rx + vy * ry + vz * rz;
     let volb = load(&cols.vol);
     // Continuity: ρ_a Σ V_b v_ab·∇W, with ∇W = F r.
-    acc.drho_v = acc.drho_v + volb * vr * f;
+    acc.drho_v = (volb * vr * f).add_to(acc.drho_v);
     let inv_r2e = s(1.0) / (r2 + s(c.eta2));
     let rhob = load(&cols.rho);
     if DIFFUSE {
@@ -297,7 +290,7 @@ fn pair_terms<
         }
         let d = volb * drho * f * r2 * inv_r2e;
         let fluid = load(&cols.fluid).gt(zero);
-        acc.drho_d = acc.drho_d + T::select(fluid, d, zero);
+        acc.drho_d = T::select(fluid, d, zero).add_to(acc.drho_d);
     }
     // Momentum: pressure plus Monaghan's artificial viscosity on approach, with the velocity
     // the viscous term sees.
@@ -311,40 +304,42 @@ fn pair_terms<
     let mu = T::select(hit, s(c.h) * ur * inv_r2e, zero);
     let pi_v = s(-c.visc_alpha_c) * mu * s(2.0) / (s(a.rho) + rhob);
     let pi = T::select(ur.lt(zero), pi_v, zero);
-    acc.visc = acc.visc.max(mu.abs());
+    acc.visc = mu.abs().max_into(acc.visc);
     // (P_a + P_b)/(ρ_a ρ_b), the DualSPHysics form of PHYSICS.md.
     let prs = s(a.p_r) * load(&cols.inv_rho) + load(&cols.p_r) * s(a.inv_rho);
     let scal = s(-c.mass) * (prs + pi) * f;
-    acc.ax = acc.ax + scal * rx;
-    acc.ay = acc.ay + scal * ry;
-    acc.az = acc.az + scal * rz;
+    acc.ax = (scal * rx).add_to(acc.ax);
+    acc.ay = (scal * ry).add_to(acc.ay);
+    acc.az = (scal * rz).add_to(acc.az);
     if LAMINAR {
         // Lo and Shao (2002) laminar term.
         let lam = s(c.mass * c.four_nu) * f * r2 * inv_r2e / (s(a.rho) + rhob);
-        acc.ax = acc.ax + lam * ux;
-        acc.ay = acc.ay + lam * uy;
-        acc.az = acc.az + lam * uz;
+        acc.ax = (lam * ux).add_to(acc.ax);
+        acc.ay = (lam * uy).add_to(acc.ay);
+        acc.az = (lam * uz).add_to(acc.az);
     }
 }
 
 /// A DBC wall particle's density rate by continuity over its fluid neighbours (see
-/// [`crate::interact::interact`]), eight candidates at a time as [`fluid_sum`], on the AVX2
-/// build where `avx2`.
+/// [`crate::interact::interact`]), a group of candidates at a time as [`fluid_sum`], on build
+/// `isa`.
 #[inline(always)]
-pub fn dbc_wall_sum(
-    avx2: bool,
-    c: &PairConsts,
-    cols: &Columns,
-    ranges: &Ranges,
-    a: usize,
-) -> Deriv {
-    #[cfg(target_arch = "x86_64")]
-    if avx2 {
-        // SAFETY: `avx2` comes from `has_avx2`, which asked the CPU.
-        return unsafe { dbc_wall_avx2(c, cols, ranges, a) };
+pub fn dbc_wall_sum(isa: Isa, c: &PairConsts, cols: &Columns, ranges: &Ranges, a: usize) -> Deriv {
+    match isa {
+        // SAFETY: `isa` comes from `Isa`, which asked the CPU.
+        #[cfg(target_arch = "x86_64")]
+        Isa::Avx512 => unsafe { dbc_wall_avx512(c, cols, ranges, a) },
+        #[cfg(target_arch = "x86_64")]
+        Isa::Avx2 => unsafe { dbc_wall_avx2(c, cols, ranges, a) },
+        _ => dbc_wall_any(c, cols, ranges, a),
     }
-    let _ = avx2;
-    dbc_wall_any(c, cols, ranges, a)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f")]
+#[inline(never)]
+unsafe fn dbc_wall_avx512(c: &PairConsts, cols: &Columns, ranges: &Ranges, a: usize) -> Deriv {
+    dbc_wall::<crate::v16::A16>(c, cols, ranges, a)
 }
 
 #[cfg(target_arch = "x86_64")]
@@ -364,7 +359,8 @@ fn dbc_wall<T: Lane>(c: &PairConsts, cols: &Columns, ranges: &Ranges, a: usize) 
     let s = T::splat;
     let va = cols.vel(a);
     let zero = s(0.0);
-    let (mut drho, mut visc, mut pairs) = (zero, zero, zero);
+    let z8 = T::Sum::splat(0.0);
+    let (mut drho, mut visc, mut pairs) = (z8, z8, z8);
     for_each_group(c.support2, cols, cols.pos(a), ranges, |g: Group<T>| {
         let load = |v: &[f32]| T::load(v, g.j);
         // Fluid neighbours only, and not one at the wall particle's own place.
@@ -372,14 +368,14 @@ fn dbc_wall<T: Lane>(c: &PairConsts, cols: &Columns, ranges: &Ranges, a: usize) 
         if !T::any(hit) {
             return;
         }
-        pairs = pairs + T::select(hit, s(1.0), zero);
+        pairs = T::select(hit, s(1.0), zero).add_to(pairs);
         let f = kernel_f(c, g.r2, hit);
         let vr = (s(va[0]) - load(&cols.vx)) * g.rx
             + (s(va[1]) - load(&cols.vy)) * g.ry
             + (s(va[2]) - load(&cols.vz)) * g.rz;
-        drho = drho + load(&cols.vol) * vr * f;
+        drho = (load(&cols.vol) * vr * f).add_to(drho);
         let mu = T::select(hit, s(c.h) * vr / (g.r2 + s(c.eta2)), zero);
-        visc = visc.max(mu.abs());
+        visc = mu.abs().max_into(visc);
     });
     Deriv {
         ace: [0.0; 3],

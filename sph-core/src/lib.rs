@@ -27,6 +27,7 @@ pub mod gauges;
 pub mod grid;
 pub mod guard;
 pub mod interact;
+pub mod isa;
 pub mod kernel;
 pub mod lanes;
 pub mod mdbc;
@@ -38,6 +39,8 @@ pub mod rigid;
 pub mod state;
 pub mod step;
 pub mod transducer;
+#[cfg(target_arch = "x86_64")]
+mod v16;
 mod v8;
 
 pub use bodies::{BodyFailure, BodyMotion, Stage};
@@ -48,6 +51,7 @@ pub use eos::Eos;
 pub use gauges::{ElevationGauge, PointProbe};
 pub use grid::Grid;
 pub use guard::{Instability, InstabilityKind};
+pub use isa::Isa;
 pub use kernel::Wendland;
 pub use model::{Aabb, Diffusion, Dim, Model, WallSlip, WallTreatment};
 pub use open::{

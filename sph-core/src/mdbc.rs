@@ -7,6 +7,7 @@ use crate::columns::Columns;
 use crate::corrected::lanes::{node_sums, NodeConsts};
 use crate::corrected::DensityMoments;
 use crate::grid::{Grid, Ranges};
+use crate::isa::Isa;
 use crate::model::{Model, WallSlip};
 use crate::particles::Particles;
 use rayon::prelude::*;
@@ -14,11 +15,9 @@ use rayon::prelude::*;
 /// How the ghosts' sums are taken.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Sums {
-    /// Eight candidates at a time from the columns (what runs use), on the AVX2 build where
-    /// the CPU has it.
-    Lanes,
-    /// The same on the baseline instruction set: what a CPU without AVX2 runs.
-    LanesBaseline,
+    /// A group of candidates at a time from the columns, on a build of the lanes (runs use
+    /// [`Isa::detect`]'s; every build gives the same bits).
+    Lanes(Isa),
     /// One neighbour at a time in f64 from the particles: the reference.
     Reference,
 }
@@ -42,7 +41,13 @@ pub fn refresh_walls(
     slip: WallSlip,
     sums: Sums,
 ) {
-    let nc = NodeConsts::new(model, sums == Sums::Lanes);
+    let nc = NodeConsts::new(
+        model,
+        match sums {
+            Sums::Lanes(isa) => isa,
+            Sums::Reference => Isa::Baseline,
+        },
+    );
     let mirrored = slip.mirrors();
     let rho0 = model.rho0() as f32;
     let dim3 = model.dim.n() == 3;

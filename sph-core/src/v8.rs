@@ -1,21 +1,27 @@
-//! Eight f32 lanes as one value, for the pair loop, in two builds behind one trait ([`Lane`]):
-//! [`V8`], a loop over the eight lanes per operation (any CPU: the compiler makes of it what
-//! vectors the target has), and on x86-64 `avx::A8`, one AVX instruction per operation. Every
-//! operation is one IEEE operation per lane, with nothing fused or reassociated, so the two
-//! give the same bits.
+//! The pair loop's lanes, in three builds behind one trait ([`Lane`]): [`V8`], a loop over eight
+//! lanes per operation (any CPU: the compiler makes of it what vectors the target has); on
+//! x86-64 `avx::A8`, one AVX instruction per operation; and `crate::v16::A16`, sixteen lanes
+//! in one AVX-512 register. Every operation is one IEEE operation per lane, with nothing fused
+//! or reassociated, and every build adds its terms into eight running sums ([`Lane::Sum`]) in
+//! the same order (sixteen lanes as their low eight, then their high eight), so all three give
+//! the same bits.
 
 use std::ops::{Add, BitAnd, Div, Mul, Sub};
 
-/// Eight f32 lanes and the operations the pair loop uses.
+/// Lanes of f32 and the operations the pair loop uses.
 pub trait Lane:
     Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Div<Output = Self>
 {
     type Mask: Copy + BitAnd<Output = Self::Mask>;
+    /// The eight running sums these lanes are added into.
+    type Sum: Lane8;
+    /// The number of lanes.
+    const WIDTH: usize;
     fn splat(x: f32) -> Self;
-    /// The eight entries of `v` from `j`.
+    /// The [`Lane::WIDTH`] entries of `v` from `j`.
     fn load(v: &[f32], j: usize) -> Self;
-    fn from_array(a: [f32; LANES]) -> Self;
-    fn to_array(self) -> [f32; LANES];
+    /// Each lane's index, 0, 1, 2, …
+    fn iota() -> Self;
     fn sqrt(self) -> Self;
     fn abs(self) -> Self;
     /// `self` where it is the larger, else `o` (as x86's max: no NaN reaches the lanes).
@@ -25,6 +31,16 @@ pub trait Lane:
     /// `a` where the mask is set, else `b`.
     fn select(m: Self::Mask, a: Self, b: Self) -> Self;
     fn any(m: Self::Mask) -> bool;
+    /// `sum` with the lanes added, eight at a time in lane order.
+    fn add_to(self, sum: Self::Sum) -> Self::Sum;
+    /// The larger of `sum` and the lanes, lane by lane modulo eight.
+    fn max_into(self, sum: Self::Sum) -> Self::Sum;
+}
+
+/// Eight lanes, which hold the running sums of every build.
+pub trait Lane8: Lane<Sum = Self> {
+    fn from_array(a: [f32; LANES]) -> Self;
+    fn to_array(self) -> [f32; LANES];
 
     /// The lanes added in a fixed tree.
     #[inline(always)]
@@ -39,6 +55,9 @@ pub trait Lane:
         self.to_array().iter().fold(0.0f32, |m, &v| m.max(v))
     }
 }
+
+/// Lane l's index, as eight lanes.
+const IOTA: [f32; LANES] = [0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0];
 
 pub const LANES: usize = 8;
 
@@ -71,6 +90,8 @@ fn mask(f: impl Fn(usize) -> bool) -> M8 {
 
 impl Lane for V8 {
     type Mask = M8;
+    type Sum = V8;
+    const WIDTH: usize = LANES;
 
     #[inline(always)]
     fn splat(x: f32) -> Self {
@@ -83,13 +104,8 @@ impl Lane for V8 {
     }
 
     #[inline(always)]
-    fn from_array(a: [f32; LANES]) -> Self {
-        V8(a)
-    }
-
-    #[inline(always)]
-    fn to_array(self) -> [f32; LANES] {
-        self.0
+    fn iota() -> Self {
+        V8(IOTA)
     }
 
     #[inline(always)]
@@ -132,6 +148,28 @@ impl Lane for V8 {
     fn any(m: M8) -> bool {
         m.0.iter().fold(0, |a, &m| a | m) != 0
     }
+
+    #[inline(always)]
+    fn add_to(self, sum: V8) -> V8 {
+        sum + self
+    }
+
+    #[inline(always)]
+    fn max_into(self, sum: V8) -> V8 {
+        sum.max(self)
+    }
+}
+
+impl Lane8 for V8 {
+    #[inline(always)]
+    fn from_array(a: [f32; LANES]) -> Self {
+        V8(a)
+    }
+
+    #[inline(always)]
+    fn to_array(self) -> [f32; LANES] {
+        self.0
+    }
 }
 
 impl BitAnd for M8 {
@@ -168,12 +206,12 @@ binary!(Div, div, /);
 /// which runs where the CPU said it has AVX2.
 #[cfg(target_arch = "x86_64")]
 pub(crate) mod avx {
-    use super::{Lane, LANES};
+    use super::{Lane, Lane8, IOTA, LANES};
     use std::arch::x86_64::*;
     use std::ops::{Add, BitAnd, Div, Mul, Sub};
 
     #[derive(Clone, Copy)]
-    pub struct A8(__m256);
+    pub struct A8(pub(crate) __m256);
 
     #[derive(Clone, Copy)]
     pub struct AM(__m256);
@@ -207,6 +245,8 @@ pub(crate) mod avx {
     // SAFETY (every block below): see the module's doc.
     impl Lane for A8 {
         type Mask = AM;
+        type Sum = A8;
+        const WIDTH: usize = LANES;
 
         #[inline(always)]
         fn splat(x: f32) -> Self {
@@ -220,15 +260,8 @@ pub(crate) mod avx {
         }
 
         #[inline(always)]
-        fn from_array(a: [f32; LANES]) -> Self {
-            A8(unsafe { _mm256_loadu_ps(a.as_ptr()) })
-        }
-
-        #[inline(always)]
-        fn to_array(self) -> [f32; LANES] {
-            let mut a = [0.0; LANES];
-            unsafe { _mm256_storeu_ps(a.as_mut_ptr(), self.0) };
-            a
+        fn iota() -> Self {
+            A8::from_array(IOTA)
         }
 
         #[inline(always)]
@@ -266,6 +299,30 @@ pub(crate) mod avx {
         fn any(m: AM) -> bool {
             unsafe { _mm256_movemask_ps(m.0) != 0 }
         }
+
+        #[inline(always)]
+        fn add_to(self, sum: A8) -> A8 {
+            sum + self
+        }
+
+        #[inline(always)]
+        fn max_into(self, sum: A8) -> A8 {
+            sum.max(self)
+        }
+    }
+
+    impl Lane8 for A8 {
+        #[inline(always)]
+        fn from_array(a: [f32; LANES]) -> Self {
+            A8(unsafe { _mm256_loadu_ps(a.as_ptr()) })
+        }
+
+        #[inline(always)]
+        fn to_array(self) -> [f32; LANES] {
+            let mut a = [0.0; LANES];
+            unsafe { _mm256_storeu_ps(a.as_mut_ptr(), self.0) };
+            a
+        }
     }
 }
 
@@ -273,7 +330,7 @@ pub(crate) mod avx {
 mod tests {
     use super::*;
 
-    fn check<T: Lane>() {
+    fn check<T: Lane8>() {
         let a = T::from_array([0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0]);
         let b = T::splat(3.5);
         assert_eq!((a + b).to_array()[7], 10.5);

@@ -9,6 +9,12 @@ use std::process::ExitCode;
 
 fn main() -> ExitCode {
     let cmd = Cli::parse().cmd.unwrap_or(Cmd::Run(Default::default()));
+    // The lane loops' build, from the CPU and SPINDRIFT_SIMD: a bad value is refused before
+    // anything runs.
+    if let Err(e) = sph_core::Isa::from_env() {
+        eprintln!("error: {e}");
+        return ExitCode::from(2);
+    }
     match cmd {
         Cmd::Run(a) => verbs::run(a),
         Cmd::Check(a) => verbs::check(a),

@@ -14,9 +14,10 @@
 use super::DensityMoments;
 use crate::columns::Columns;
 use crate::grid::{Grid, Ranges};
+use crate::isa::Isa;
 use crate::lanes::{for_each_group, Group};
 use crate::model::Model;
-use crate::v8::{Lane, V8};
+use crate::v8::{Lane, Lane8, V8};
 
 /// What the lanes need of the model.
 #[derive(Clone, Copy, Debug)]
@@ -30,12 +31,12 @@ pub(crate) struct NodeConsts {
     support2_f64: f64,
     rho0: f64,
     origin: [f64; 3],
-    avx2: bool,
+    isa: Isa,
 }
 
 impl NodeConsts {
-    /// The constants of `model`, on the AVX2 build where the CPU has it and `fast`.
-    pub(crate) fn new(model: &Model, fast: bool) -> Self {
+    /// The constants of `model`, the sums on build `isa`.
+    pub(crate) fn new(model: &Model, isa: Isa) -> Self {
         let k = &model.kernel;
         Self {
             dim3: model.dim.n() == 3,
@@ -46,7 +47,7 @@ impl NodeConsts {
             support2_f64: k.support2,
             rho0: model.rho0(),
             origin: model.domain.min,
-            avx2: fast && crate::lanes::has_avx2(),
+            isa,
         }
     }
 }
@@ -89,12 +90,21 @@ type Args<'a> = (&'a NodeConsts, &'a Columns, &'a Ranges, [f64; 3]);
 
 #[inline(always)]
 fn build<const D3: bool, const VEL: bool>(args: Args) -> NodeSums {
-    #[cfg(target_arch = "x86_64")]
-    if args.0.avx2 {
-        // SAFETY: `avx2` comes from `lanes::has_avx2`, which asked the CPU.
-        return unsafe { sums_avx2::<D3, VEL>(args) };
+    match args.0.isa {
+        // SAFETY: `isa` comes from `Isa`, which asked the CPU.
+        #[cfg(target_arch = "x86_64")]
+        Isa::Avx512 => unsafe { sums_avx512::<D3, VEL>(args) },
+        #[cfg(target_arch = "x86_64")]
+        Isa::Avx2 => unsafe { sums_avx2::<D3, VEL>(args) },
+        _ => sums_any::<D3, VEL>(args),
     }
-    sums_any::<D3, VEL>(args)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f")]
+#[inline(never)]
+unsafe fn sums_avx512<const D3: bool, const VEL: bool>(args: Args) -> NodeSums {
+    sums::<crate::v16::A16, D3, VEL>(args)
 }
 
 #[cfg(target_arch = "x86_64")]
@@ -131,14 +141,15 @@ struct Acc<T> {
 fn sums<T: Lane, const D3: bool, const VEL: bool>((c, cols, ranges, xg): Args) -> NodeSums {
     let s = T::splat;
     let z = s(0.0);
-    let mut acc = Acc {
-        w: z,
-        wr: [z; 3],
-        fr: [z; 3],
-        frr: [z; 6],
-        dw: z,
-        dfr: [z; 3],
-        wv: [z; 3],
+    let z8 = T::Sum::splat(0.0);
+    let mut acc: Acc<T::Sum> = Acc {
+        w: z8,
+        wr: [z8; 3],
+        fr: [z8; 3],
+        frr: [z8; 6],
+        dw: z8,
+        dfr: [z8; 3],
+        wv: [z8; 3],
     };
     let xa = [0, 1, 2].map(|k| (xg[k] - c.origin[k]) as f32);
     for_each_group(c.support2, cols, xa, ranges, |g: Group<T>| {
@@ -153,38 +164,38 @@ fn sums<T: Lane, const D3: bool, const VEL: bool>((c, cols, ranges, xg): Args) -
         let (vw, vf) = (vol * w, vol * f);
         let (dw, df) = (vd * w, vd * f);
         let r = [g.rx, g.ry, g.rz];
-        acc.w = acc.w + vw;
-        acc.dw = acc.dw + dw;
+        acc.w = vw.add_to(acc.w);
+        acc.dw = dw.add_to(acc.dw);
         for k in [0, 1, 2] {
             if k == 1 && !D3 {
                 continue;
             }
-            acc.wr[k] = acc.wr[k] + vw * r[k];
+            acc.wr[k] = (vw * r[k]).add_to(acc.wr[k]);
             let vfr = vf * r[k];
-            acc.fr[k] = acc.fr[k] + vfr;
-            acc.dfr[k] = acc.dfr[k] + df * r[k];
+            acc.fr[k] = vfr.add_to(acc.fr[k]);
+            acc.dfr[k] = (df * r[k]).add_to(acc.dfr[k]);
             for l in k..3 {
                 if l == 1 && !D3 {
                     continue;
                 }
                 let i = PAIR[k][l];
-                acc.frr[i] = acc.frr[i] + vfr * r[l];
+                acc.frr[i] = (vfr * r[l]).add_to(acc.frr[i]);
             }
         }
         if VEL {
-            acc.wv[0] = acc.wv[0] + vw * load(&cols.vx);
-            acc.wv[1] = acc.wv[1] + vw * load(&cols.vy);
-            acc.wv[2] = acc.wv[2] + vw * load(&cols.vz);
+            acc.wv[0] = (vw * load(&cols.vx)).add_to(acc.wv[0]);
+            acc.wv[1] = (vw * load(&cols.vy)).add_to(acc.wv[1]);
+            acc.wv[2] = (vw * load(&cols.vz)).add_to(acc.wv[2]);
         }
     });
-    hand_over::<T, D3>(c, &acc)
+    hand_over::<T::Sum, D3>(c, &acc)
 }
 
 /// The index in `frr` of component pair (c, k), c ≤ k.
 const PAIR: [[usize; 3]; 3] = [[0, 1, 2], [1, 3, 4], [2, 4, 5]];
 
 /// The lanes added in f64 into the moment system of [`DensityMoments`] (r = x_j − x_node).
-fn hand_over<T: Lane, const D3: bool>(c: &NodeConsts, acc: &Acc<T>) -> NodeSums {
+fn hand_over<T: Lane8, const D3: bool>(c: &NodeConsts, acc: &Acc<T>) -> NodeSums {
     let total = |v: T| v.to_array().iter().map(|&x| x as f64).sum::<f64>();
     let comps: &[usize] = if D3 { &[0, 1, 2] } else { &[0, 2] };
     let mut a = [[0.0; 4]; 4];

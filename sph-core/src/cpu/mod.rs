@@ -85,7 +85,7 @@ impl Cpu {
                 &mut self.wall_buf,
                 &mut self.visc_vel,
                 slip,
-                mdbc::Sums::Lanes,
+                mdbc::Sums::Lanes(crate::isa::Isa::detect()),
             );
         }
     }

@@ -259,7 +259,7 @@ fn densities(
     points: &[BufferPoint],
 ) -> Vec<f32> {
     let rho0 = model.rho0();
-    let nc = NodeConsts::new(model, true);
+    let nc = NodeConsts::new(model, crate::isa::Isa::detect());
     points
         .par_iter()
         .with_min_len(64)
