@@ -1,6 +1,6 @@
 //! The corrected interpolation's moment sums at a node (an mDBC ghost, a buffer point's
-//! mirror), eight candidates at a time from the [`Columns`], as the pair loop reads them
-//! ([`crate::lanes`]): the node's search trimmed to its point and to rows that hold fluid, every
+//! mirror), eight candidates at a time (sixteen on the AVX-512 build, the same bits) from the
+//! [`Columns`], as the pair loop reads them ([`crate::lanes`]): the node's search trimmed to its point and to rows that hold fluid, every
 //! lane of a group evaluated, those beyond 2h or past a range's end masked to add zero, and
 //! walls, bodies and buffers adding zero through their source volume of 0.
 //!
