@@ -195,6 +195,9 @@ fn sums<T: Lane, const D3: bool, const VEL: bool>((c, cols, ranges, xg): Args) -
 const PAIR: [[usize; 3]; 3] = [[0, 1, 2], [1, 3, 4], [2, 4, 5]];
 
 /// The lanes added in f64 into the moment system of [`DensityMoments`] (r = x_j − x_node).
+/// Inlined into each build, so that its lane stores are that build's instructions (out of
+/// line, the AVX2 store was a call of its own: 1.3% of the paper flume's samples).
+#[inline(always)]
 fn hand_over<T: Lane8, const D3: bool>(c: &NodeConsts, acc: &Acc<T>) -> NodeSums {
     let total = |v: T| v.to_array().iter().map(|&x| x as f64).sum::<f64>();
     let comps: &[usize] = if D3 { &[0, 1, 2] } else { &[0, 2] };
