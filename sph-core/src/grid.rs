@@ -231,14 +231,6 @@ impl Grid {
         });
     }
 
-    /// True when any fluid particle lies in the neighbour cells of `c`.
-    #[inline]
-    pub fn fluid_near(&self, c: [i32; 3]) -> bool {
-        let mut any = false;
-        self.for_each_range(c, |r, _| any |= self.has_fluid(r.start, r.end));
-        any
-    }
-
     /// True when the index range [start, end) holds a fluid particle.
     #[inline]
     pub fn has_fluid(&self, start: usize, end: usize) -> bool {

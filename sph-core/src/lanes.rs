@@ -186,9 +186,9 @@ fn sum<
     }
 }
 
-/// Eight consecutive candidates of one range: their first index, offsets r = x_a − x_b (the
-/// range's periodic shift applied), r², and the mask of those before the range's end and
-/// closer than 2h.
+/// [`Lane::WIDTH`] consecutive candidates of one range: their first index, offsets
+/// r = x_a − x_b (the range's periodic shift applied), r², and the mask of those before the
+/// range's end and closer than 2h.
 pub(crate) struct Group<T: Lane> {
     pub j: usize,
     pub rx: T,
@@ -198,7 +198,7 @@ pub(crate) struct Group<T: Lane> {
     pub hit: T::Mask,
 }
 
-/// Calls `f` for each group of eight candidates of `ranges` that holds one within the support
+/// Calls `f` for each group of [`Lane::WIDTH`] candidates of `ranges` that holds one within the support
 /// (squared: `support2`) of `xa`, a position relative to the domain's origin (a group with none
 /// is passed over), in index order.
 #[inline(always)]
@@ -236,12 +236,20 @@ pub(crate) fn for_each_group<T: Lane>(
     }
 }
 
+/// The quintic Wendland's q = r/h and t = 1 − q/2 at r², lane by lane: W = α t⁴ (2q + 1)
+/// and F = −5α/h² t³ (∇W = F r) are made of them.
+#[inline(always)]
+pub(crate) fn kernel_qt<T: Lane>(inv_h: f32, r2: T) -> (T, T) {
+    let s = T::splat;
+    let q = r2.sqrt() * s(inv_h);
+    (q, s(1.0) - s(0.5) * q)
+}
+
 /// The quintic Wendland's F (∇W = F r) at r², 0 where the mask is clear.
 #[inline(always)]
 fn kernel_f<T: Lane>(c: &PairConsts, r2: T, hit: T::Mask) -> T {
     let s = T::splat;
-    let q = r2.sqrt() * s(c.inv_h);
-    let t = s(1.0) - s(0.5) * q;
+    let (_, t) = kernel_qt(c.inv_h, r2);
     T::select(hit, s(c.grad) * t * t * t, s(0.0))
 }
 

@@ -41,13 +41,10 @@ pub fn refresh_walls(
     slip: WallSlip,
     sums: Sums,
 ) {
-    let nc = NodeConsts::new(
-        model,
-        match sums {
-            Sums::Lanes(isa) => isa,
-            Sums::Reference => Isa::Baseline,
-        },
-    );
+    let lanes = match sums {
+        Sums::Lanes(isa) => Some(NodeConsts::new(model, isa)),
+        Sums::Reference => None,
+    };
     let mirrored = slip.mirrors();
     let rho0 = model.rho0() as f32;
     let dim3 = model.dim.n() == 3;
@@ -73,18 +70,21 @@ pub fn refresh_walls(
                     xw[1] + g[1] as f64,
                     xw[2] + g[2] as f64,
                 ];
-                let (m, vsum) = if sums == Sums::Reference {
-                    let mut vsum = [0.0f64; 3];
-                    let m = DensityMoments::gather(dim3, k, mass, grid, p, xg, |j, vol, w| {
-                        let vj = p.vel[j];
-                        for c in 0..3 {
-                            vsum[c] += vol * w * vj[c] as f64;
-                        }
-                    });
-                    (m, vsum)
-                } else {
-                    let n = node_sums(&nc, grid, cols, ranges, xg, mirrored);
-                    (n.moments, n.vel)
+                let (m, vsum) = match &lanes {
+                    Some(nc) => {
+                        let n = node_sums(nc, grid, cols, ranges, xg, mirrored);
+                        (n.moments, n.vel)
+                    }
+                    None => {
+                        let mut vsum = [0.0f64; 3];
+                        let m = DensityMoments::gather(dim3, k, mass, grid, p, xg, |j, vol, w| {
+                            let vj = p.vel[j];
+                            for c in 0..3 {
+                                vsum[c] += vol * w * vj[c] as f64;
+                            }
+                        });
+                        (m, vsum)
+                    }
                 };
                 // ρ_b = ρ_g + ∇ρ_g·(x_b − x_g), with x_b − x_g = −g.
                 let Some(rho_g) = m.density_at([-g[0] as f64, -g[1] as f64, -g[2] as f64]) else {

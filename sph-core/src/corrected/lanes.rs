@@ -15,7 +15,7 @@ use super::DensityMoments;
 use crate::columns::Columns;
 use crate::grid::{Grid, Ranges};
 use crate::isa::Isa;
-use crate::lanes::{for_each_group, Group};
+use crate::lanes::{for_each_group, kernel_qt, Group};
 use crate::model::Model;
 use crate::v8::{Lane, Lane8, V8};
 
@@ -154,8 +154,7 @@ fn sums<T: Lane, const D3: bool, const VEL: bool>((c, cols, ranges, xg): Args) -
     let xa = [0, 1, 2].map(|k| (xg[k] - c.origin[k]) as f32);
     for_each_group(c.support2, cols, xa, ranges, |g: Group<T>| {
         let load = |v: &[f32]| T::load(v, g.j);
-        let q = g.r2.sqrt() * s(c.inv_h);
-        let t = s(1.0) - s(0.5) * q;
+        let (q, t) = kernel_qt(c.inv_h, g.r2);
         let t2 = t * t;
         let w = T::select(g.hit, s(c.alpha) * t2 * t2 * (s(2.0) * q + s(1.0)), z);
         let f = T::select(g.hit, s(c.grad) * t2 * t, z);

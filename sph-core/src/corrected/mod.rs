@@ -6,7 +6,7 @@
 //! the f64 gather here, one neighbour at a time, is the lanes' reference and what the gauges
 //! and transducers read with.
 
-use crate::grid::Grid;
+use crate::grid::{Grid, Ranges};
 use crate::kernel::Wendland;
 use crate::particles::{Kind, Particles};
 
@@ -183,12 +183,10 @@ fn for_fluid_near(
     xg: [f64; 3],
     mut each: impl FnMut(usize, f64, f64, f64, [f64; 3]),
 ) {
-    grid.for_each_range_near(xg, k.support2, |range, s| {
-        // Rows of wall or buffer particles only (a bed, a body's interior) hold no neighbour.
-        if !grid.has_fluid(range.start, range.end) {
-            return;
-        }
-        for j in range {
+    let mut ranges = Ranges::default();
+    grid.fill_fluid_ranges_near(xg, k.support2, &mut ranges);
+    for &(start, end, s) in ranges.as_slice() {
+        for j in start as usize..end as usize {
             if p.kind[j] != Kind::Fluid {
                 continue;
             }
@@ -205,7 +203,7 @@ fn for_fluid_near(
             let (w, f) = k.w_and_f(r2.sqrt() / k.h);
             each(j, mass / p.rho[j] as f64, w, f, r);
         }
-    });
+    }
 }
 
 /// The components a node's moments use: (x, z) in 2-D, (x, y, z) in 3-D.
