@@ -13,15 +13,17 @@ pub fn advice(scene: &Scene) -> Vec<String> {
         .gauges
         .iter()
         .any(|g| matches!(g, Gauge::WallPressure { .. }));
-    if transducers && ph.walls == WallKind::Mdbc && ph.mdbc_slip != Slip::FreeSlip {
-        // Measured on dambreak-impact-2d against De Courcy et al. (2024) (docs/validation.md):
-        // the artificial viscosity's shear on such a wall slows the surge along the bed.
+    if transducers && ph.walls == WallKind::Mdbc {
+        // Measured on dambreak-lobovsky-2d against Lobovský et al. (2014) and on
+        // dambreak-impact-2d against De Courcy et al. (2024) (docs/validation.md): the
+        // measurements lie between the two walls, so neither is advised over the other.
         out.push(format!(
-            "physics.mdbc_slip is {}: the artificial viscosity's shear at the wall slows \
-             water running along it, and wall pressures after an impact read low (quasi-steady \
-             load 36-44% low at H/dp 60 on the dambreak-impact-2d scene, within 3% with \
-             \"free_slip\"); for wall-pressure gauges use \"free_slip\" (docs/validation.md, \
-             Impact pressure on a wall)",
+            "physics.mdbc_slip is {}: wall pressures near the bed after an impact depend on \
+             the wall's slip, and no setting reads them all within 10% of measurements: on \
+             the dambreak-lobovsky-2d scene (H/dp 75) the quasi-steady load at 3 / 30 / 80 mm \
+             reads {NO_SLIP} with \"no_slip\" and {FREE_SLIP} with \"free_slip\" against \
+             Lobovsky et al. (2014); run both to bracket the load (docs/validation.md, Impact \
+             pressure on a wall)",
             slip_name(ph.mdbc_slip)
         ));
     }
@@ -47,6 +49,11 @@ pub fn advice(scene: &Scene) -> Vec<String> {
     out
 }
 
+/// The quasi-steady load at 3 / 30 / 80 mm against the measurements, by wall slip
+/// (`dam-break-lobovsky`, full tier, H/dp 75).
+const NO_SLIP: &str = "-2 / -25 / -15%";
+const FREE_SLIP: &str = "+56 / +38 / -32%";
+
 /// The setting as a scene file spells it, quoted.
 fn slip_name(s: Slip) -> String {
     serde_json::to_string(&s).expect("a unit variant serialises")
@@ -57,10 +64,9 @@ mod tests {
     use super::*;
 
     #[test]
-    fn transducers_on_walls_with_shear_are_advised_free_slip() {
+    fn transducers_on_mdbc_walls_are_told_the_slip_brackets_the_load() {
         let mut scene = crate::builtin::resolve("dambreak-impact-2d").unwrap();
-        assert!(advice(&scene).is_empty(), "{:?}", advice(&scene));
-        for slip in [Slip::NoSlip, Slip::WallVelocity] {
+        for slip in [Slip::FreeSlip, Slip::NoSlip, Slip::WallVelocity] {
             scene.physics.mdbc_slip = slip;
             let a = advice(&scene);
             assert_eq!(a.len(), 1);

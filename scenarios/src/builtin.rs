@@ -19,6 +19,10 @@ pub const SCENES: &[(&str, &str)] = &[
         "dambreak-impact-2d",
         include_str!("../../scenes/dambreak-impact-2d.json"),
     ),
+    (
+        "dambreak-lobovsky-2d",
+        include_str!("../../scenes/dambreak-lobovsky-2d.json"),
+    ),
     ("bench-2d", include_str!("../../scenes/bench-2d.json")),
     (
         "bench-2d-mdbc",

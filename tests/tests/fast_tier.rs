@@ -29,6 +29,7 @@ fast! {
     stability => "stability",
     kleefsman => "kleefsman",
     impact => "dam-break-impact",
+    impact_lobovsky => "dam-break-lobovsky",
     archimedes_2d => "archimedes-2d",
     archimedes_3d => "archimedes-3d",
     mesh_shapes => "mesh-shapes",

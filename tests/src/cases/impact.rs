@@ -49,17 +49,17 @@ const QUASI: [(f64, f64); 2] = [(3.2, 4.2), (3.2, 5.2)];
 const G: f64 = 9.81;
 
 /// The figures of one pressure record (T, P).
-struct Impact {
+pub(super) struct Impact {
     /// When the record first passes 0.1.
-    arrival: f64,
-    peak: f64,
-    impulse: f64,
-    quasi_steady: f64,
+    pub arrival: f64,
+    pub peak: f64,
+    pub impulse: f64,
+    pub quasi_steady: f64,
 }
 
 /// The figures of `s`, its first impact counted from `arrival` (the record's own when None),
 /// its quasi-steady load over `quasi`.
-fn impact(s: &[(f64, f64)], arrival: Option<f64>, quasi: (f64, f64)) -> Option<Impact> {
+pub(super) fn impact(s: &[(f64, f64)], arrival: Option<f64>, quasi: (f64, f64)) -> Option<Impact> {
     let arrival = match arrival {
         Some(a) => a,
         None => s.iter().find(|p| p.1 > 0.1)?.0,
@@ -91,15 +91,17 @@ fn integral(s: &[(f64, f64)], a: f64, b: f64) -> f64 {
         .sum()
 }
 
-/// Column `col` of a gauge as (T, P), low-passed at `fc` Hz when given.
-fn normalised(
+/// Column `col` of a gauge as (T, P) for a column of height `h`, low-passed at `fc` Hz when
+/// given.
+pub(super) fn normalised(
     r: &scenarios::runner::RunResult,
+    h: f64,
     name: &str,
     col: usize,
     fc: Option<f64>,
 ) -> Vec<(f64, f64)> {
     let s = series(r, name);
-    let (ts, ps) = ((G / H).sqrt(), 1000.0 * G * H);
+    let (ts, ps) = ((G / h).sqrt(), 1000.0 * G * h);
     let t: Vec<f64> = s.iter().map(|x| x.0).collect();
     let mut p: Vec<f64> = s.iter().map(|x| x.1[col]).collect();
     if let (Some(fc), true) = (fc, t.len() > 2) {
@@ -134,11 +136,17 @@ fn run(tier: Tier) -> CaseReport {
         }
         // The arrival from the raw record at the face's centre: the first load of the water
         // on the sensor, which the low-pass would smear into the ringing after it.
-        let arrival = impact(&normalised(&r, "P1_face", 1, None), None, quasi).map(|f| f.arrival);
+        let arrival =
+            impact(&normalised(&r, H, "P1_face", 1, None), None, quasi).map(|f| f.arrival);
         let (Some(arrival), Some(s)) = (
             arrival,
-            arrival
-                .and_then(|a| impact(&normalised(&r, "P1_face", 0, Some(100.0)), Some(a), quasi)),
+            arrival.and_then(|a| {
+                impact(
+                    &normalised(&r, H, "P1_face", 0, Some(100.0)),
+                    Some(a),
+                    quasi,
+                )
+            }),
         ) else {
             c.error(format!("H/dp {ratio}: P1 never passed 0.1 ρgH"));
             continue;
@@ -171,14 +179,14 @@ fn run(tier: Tier) -> CaseReport {
             "%",
             b[3],
         );
-        if let Some(probe) = impact(&normalised(&r, "P1_probe", 0, None), None, quasi) {
+        if let Some(probe) = impact(&normalised(&r, H, "P1_probe", 0, None), None, quasi) {
             c.note(
                 format!("H/dp {ratio}: Shepard probe dp/4 from the wall, quasi-steady against the experiment's"),
                 super::pct(probe.quasi_steady, e.quasi_steady),
                 "%",
             );
         }
-        if let Some(low) = impact(&normalised(&r, "P1_low", 0, Some(100.0)), None, quasi) {
+        if let Some(low) = impact(&normalised(&r, H, "P1_low", 0, Some(100.0)), None, quasi) {
             c.note(
                 format!("H/dp {ratio}: P1 read 45 mm lower (0.115 m), quasi-steady against the experiment's"),
                 super::pct(low.quasi_steady, e.quasi_steady),
@@ -190,7 +198,7 @@ fn run(tier: Tier) -> CaseReport {
             &format!("H/dp {ratio}"),
             Some(super::impact_heights::bounds(ratio)),
             quasi,
-            |g| normalised(&r, g, 0, Some(100.0)),
+            |g| normalised(&r, H, g, 0, Some(100.0)),
             integral,
         );
         c.note(
@@ -210,7 +218,7 @@ fn run(tier: Tier) -> CaseReport {
                 "H/dp 60, no_slip",
                 None,
                 quasi,
-                |g| normalised(&r, g, 0, Some(100.0)),
+                |g| normalised(&r, H, g, 0, Some(100.0)),
                 integral,
             );
         }

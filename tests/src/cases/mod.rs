@@ -15,6 +15,7 @@ mod hinged_cylinder;
 mod impact;
 mod impact_heights;
 mod kleefsman;
+mod lobovsky;
 mod mesh_shapes;
 mod open_restart;
 mod open_still;
@@ -56,6 +57,7 @@ pub fn all() -> Vec<Case> {
         stability::CASE,
         kleefsman::CASE,
         impact::CASE,
+        lobovsky::CASE,
         archimedes::CASE_2D,
         archimedes::CASE_3D,
         mesh_shapes::CASE,
