@@ -48,6 +48,15 @@ const H: f64 = 0.6;
 const QUASI: [(f64, f64); 2] = [(3.2, 4.2), (3.2, 5.2)];
 const G: f64 = 9.81;
 
+/// A (T, P) record of `data/reference/`.
+pub(super) fn reference(file: &str) -> Vec<(f64, f64)> {
+    read_table(&reference_dir().join(file))
+        .expect("reference")
+        .iter()
+        .map(|r| (r[0], r[1]))
+        .collect()
+}
+
 /// The figures of one pressure record (T, P).
 pub(super) struct Impact {
     /// When the record first passes 0.1.
@@ -120,13 +129,8 @@ fn run(tier: Tier) -> CaseReport {
         tier,
         format!("dambreak-impact-2d, H/dp {ratios:?}, {until:.2} s"),
     );
-    let measured: Vec<(f64, f64)> =
-        read_table(&reference_dir().join("dambreak_buchner_2002_p1.csv"))
-            .expect("reference")
-            .iter()
-            .map(|r| (r[0], r[1]))
-            .collect();
-    let e = impact(&measured, None, quasi).expect("the measured record rises");
+    let e = impact(&reference("dambreak_buchner_2002_p1.csv"), None, quasi)
+        .expect("the measured record rises");
     let mut scene = builtin("dambreak-impact-2d");
     super::fast_cfl(tier, &mut scene);
     for (k, &ratio) in ratios.iter().enumerate() {

@@ -17,8 +17,7 @@
 //! authors' resolution, not a measurement.
 
 use super::pct;
-use crate::{reference_dir, Bound, Check};
-use studies::compare::read_table;
+use crate::{Bound, Check};
 
 /// The scene's gauge, the reference file, the height (mm).
 const SENSORS: [(&str, &str, u32); 4] = [
@@ -45,11 +44,7 @@ pub fn check(
     let (quasi_bound, impulse_bound) = bounds.unwrap_or((Bound::Report, Bound::Report));
     let mean = |s: &[(f64, f64)]| integral(s, quasi.0, quasi.1) / (quasi.1 - quasi.0);
     for (gauge, file, mm) in SENSORS {
-        let reference: Vec<(f64, f64)> = read_table(&reference_dir().join(file))
-            .expect("reference")
-            .iter()
-            .map(|r| (r[0], r[1]))
-            .collect();
+        let reference = super::impact::reference(file);
         let sim = record(gauge);
         c.figure(
             format!(

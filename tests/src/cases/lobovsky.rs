@@ -20,7 +20,8 @@
 //! median 0.60), so a figure within 5% of the record is within a fraction of that band.
 //!
 //! What is bounded as physics (met at every resolution measured): the 3 mm sensor's
-//! quasi-steady load within 10% and its arrival within 0.2 (8%). The rest are regression
+//! quasi-steady load within 5% (the target a design load asks for; measured within 2.7%)
+//! and its arrival within 0.2 (8%). The rest are regression
 //! guards set about 15 points either side of what was measured (`bounds`): at 30 mm the
 //! default wall reads the load 25–34% low from H/dp 75, at 80 mm 15% low at H/dp 75 and the
 //! measured load at 150, and the 80 mm impulse is lost in the ringing;
@@ -28,12 +29,11 @@
 //! 2-D solution's (De Courcy et al. 2024), so the experiment sits between the two walls
 //! (docs/validation.md).
 
-use super::impact::{impact, normalised, Impact};
+use super::impact::{impact, normalised, reference, Impact};
 use super::{completed, pct, Case};
-use crate::{builtin, reference_dir, run_scene, Bound, CaseReport, Check, Tier};
+use crate::{builtin, run_scene, Bound, CaseReport, Check, Tier};
 use scenarios::runner::RunResult;
 use scenarios::scene::Slip;
-use studies::compare::read_table;
 
 pub const CASE: Case = Case {
     name: "dam-break-lobovsky",
@@ -45,8 +45,8 @@ pub const CASE: Case = Case {
     run,
 };
 
-const FAST: &str = "H/dp 37.5, CFL 0.4, to T = 5.25; 3 mm: arrival ±0.2, quasi-steady (T 3.2–5.2) within 10%; 30 and 80 mm and the impulses guarded";
-const FULL: &str = "H/dp 37.5, 75 and 150, to T = 5.25; 3 mm: arrival ±0.2, quasi-steady within 10%; the rest guarded; free_slip at H/dp 75 reported";
+const FAST: &str = "H/dp 37.5, CFL 0.4, to T = 5.25; 3 mm: arrival ±0.2, quasi-steady (T 3.2–5.2) within 5%; 30 and 80 mm and the impulses guarded";
+const FULL: &str = "H/dp 37.5, 75 and 150, to T = 5.25; 3 mm: arrival ±0.2, quasi-steady within 5%; the rest guarded; free_slip at H/dp 75 reported";
 
 const H: f64 = 0.3;
 const G: f64 = 9.81;
@@ -59,19 +59,16 @@ const SENSORS: [(&str, &str, u32); 3] = [
     ("S4", "dambreak_lobovsky_2014_p4.csv", 80),
 ];
 
-fn measured(file: &str) -> Impact {
-    let rows: Vec<(f64, f64)> = read_table(&reference_dir().join(file))
-        .expect("reference")
-        .iter()
-        .map(|r| (r[0], r[1]))
-        .collect();
-    impact(&rows, None, QUASI).expect("the measured record rises")
-}
-
-/// One run's figures at each sensor, bounded by `bounds` (None: reported).
-fn figures(c: &mut Check, label: &str, r: &RunResult, bounds: Option<[[Bound; 3]; 3]>) {
-    for (k, (gauge, file, mm)) in SENSORS.into_iter().enumerate() {
-        let e = measured(file);
+/// One run's figures at each sensor against the measured ones `e`, bounded by `bounds`
+/// (None: reported).
+fn figures(
+    c: &mut Check,
+    label: &str,
+    r: &RunResult,
+    e: &[Impact; 3],
+    bounds: Option<[[Bound; 3]; 3]>,
+) {
+    for (k, ((gauge, _, mm), e)) in SENSORS.into_iter().zip(e).enumerate() {
         // The arrival from the raw record at the sensor's centre: the low-pass would smear
         // the first load into the ringing after it.
         let raw = normalised(r, H, gauge, 1, None);
@@ -119,6 +116,9 @@ fn run(tier: Tier) -> CaseReport {
         tier,
         format!("dambreak-lobovsky-2d, H/dp {ratios:?}, {until:.3} s"),
     );
+    let e = SENSORS.map(|(_, file, _)| {
+        impact(&reference(file), None, QUASI).expect("the measured record rises")
+    });
     let mut scene = builtin("dambreak-lobovsky-2d");
     super::fast_cfl(tier, &mut scene);
     for (k, &ratio) in ratios.iter().enumerate() {
@@ -135,6 +135,7 @@ fn run(tier: Tier) -> CaseReport {
             &mut c,
             &format!("H/dp {ratio}"),
             &r,
+            &e,
             Some(bounds(tier, ratio)),
         );
     }
@@ -145,7 +146,7 @@ fn run(tier: Tier) -> CaseReport {
         scene.physics.mdbc_slip = Slip::FreeSlip;
         let r = run_scene(&scene, Some(H / 75.0), Some(until), "lobovsky-free-slip");
         if completed(&mut c, &r) {
-            figures(&mut c, "H/dp 75, free_slip", &r, None);
+            figures(&mut c, "H/dp 75, free_slip", &r, &e, None);
         }
     }
     c.finish()
@@ -163,7 +164,7 @@ fn run(tier: Tier) -> CaseReport {
 fn bounds(tier: Tier, ratio: f64) -> [[Bound; 3]; 3] {
     let w = Bound::Within;
     let arrival = w(-0.2, 0.2);
-    let load = Bound::Abs(10.0);
+    let load = Bound::Abs(5.0);
     match tier {
         Tier::Fast => [
             [arrival, load, w(-30.0, 5.0)],
