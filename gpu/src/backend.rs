@@ -12,7 +12,7 @@ use crate::integrate::Integrate;
 use crate::interact::{Interact, DERIV_WORDS};
 use crate::kernel::{encoder, submit};
 use crate::mdbc::{Mdbc, MdbcBuffers};
-use crate::open::{Open, OpenBuffers, OpenContext, MAX_ZONES as OPEN_ZONES};
+use crate::open::{NewPoints, Open, OpenBuffers, OpenContext, MAX_ZONES as OPEN_ZONES};
 use crate::pack::Pack;
 use crate::reduce::Reduce;
 use crate::sort::Sort;
@@ -422,14 +422,19 @@ impl Compute for Gpu {
         let (reads, packed) = ob
             .reads(&cx, n, state.time, &bufs)
             .unwrap_or_else(|e| fail(e));
-        let points = open.points(model, state, &reads, dt);
+        let points = open.points(model, state, &reads, dt, &ob.deferred());
         let ids = open.assign_ids(&mut state.open, &points);
         // Growing the buffers drops the packed records the reads left.
         let grows = n as usize + points.len() > self.capacity;
         self.reserve(n as usize + points.len());
         let (cx, bufs) = self.open_parts(model, open);
+        let new = NewPoints {
+            t: state.time,
+            points: &points,
+            ids: &ids,
+        };
         let u = ob
-            .run(&cx, n, &points, &ids, packed && !grows, bufs)
+            .run(&cx, n, new, packed && !grows, bufs)
             .unwrap_or_else(|e| fail(e));
         self.open = Some(ob);
         open.book_removed(&mut state.open, &u.removed);

@@ -19,6 +19,7 @@ pub mod buffer;
 pub mod damp;
 mod device;
 mod fx_check;
+mod inflow;
 pub mod integrate;
 pub mod interact;
 mod kernel;

@@ -1,6 +1,7 @@
 //! The open boundaries' buffer update on the device. The host lays out the new points of each
-//! zone as the CPU does (row phases, the wave model's velocity and level per row, the ids),
-//! a few thousand small records a step; the device does what needs the fluid: each point's
+//! zone as the CPU does (row phases, the level per point, the ids, and the velocity unless
+//! the device sums the zone's wave model itself, `crate::inflow`), a few thousand small
+//! records a step; the device does what needs the fluid: each point's
 //! density from the fluid across the plane, the removal of every buffer particle and of the
 //! fluid that crossed a plane (counted per zone), and the compaction that puts the kept
 //! particles and then the points in the CPU's order. The host reads back the kept count and
@@ -34,6 +35,8 @@ const COMPACT: &str = include_str!("open/compact.wgsl");
 pub struct Open {
     /// What the zones' rules read of the fluid: points sampled, then radiating strips.
     fluid: Option<Reads>,
+    /// The inflows the device evaluates at the new points.
+    inflow: Option<crate::inflow::Inflow>,
     density: Kernel,
     mark: Kernel,
     compact: Kernel,
@@ -73,6 +76,14 @@ pub struct OpenContext<'a> {
     pub open: &'a OpenBoundaries,
 }
 
+/// The zones' new points of time t (from `OpenBoundaries::points`), with their kinds and
+/// ids.
+pub struct NewPoints<'a> {
+    pub t: f64,
+    pub points: &'a [BufferPoint],
+    pub ids: &'a [(Kind, u32)],
+}
+
 /// What an update left: the particles kept (the new points follow them) and the fluid
 /// removed through each zone's plane.
 pub struct Update {
@@ -110,6 +121,7 @@ impl Open {
             .then(|| Reads::new(dev, model, open, requests));
         Open {
             fluid,
+            inflow: crate::inflow::Inflow::new(dev, open),
             density: Kernel::new(dev, "open density", DENSITY, "main", 64),
             mark: Kernel::new(dev, "open mark", MARK, "main", 64),
             compact: Kernel::new(dev, "open compact", COMPACT, "main", 64),
@@ -122,6 +134,14 @@ impl Open {
             aux: buffer::storage::<u32>(dev, "open point mirrors", 1),
             reads: buffer::Words::sized(dev, 1 + MAX_ZONES),
         }
+    }
+
+    /// Per zone: whether the device gives its new points' velocities (pass to
+    /// `OpenBoundaries::points`).
+    pub fn deferred(&self) -> Vec<bool> {
+        self.inflow
+            .as_ref()
+            .map_or_else(|| vec![false; self.n_zones], |f| f.deferred(self.n_zones))
     }
 
     /// What the zones' rules read of the fluid where the step left it (`b.rec`, sorted as
@@ -145,15 +165,14 @@ impl Open {
         Ok((cx.open.reads_from(cx.model, t, &sums, &strips), true))
     }
 
-    /// Runs the update over the `n` particles of `b.rec` with the new `points` (their ids
-    /// and kinds in `ids`); the kept particles and the points are in `b.out` after it.
-    /// `packed`: `b.packed` already holds `b.rec`'s records (from [`Open::reads`]).
+    /// Runs the update over the `n` particles of `b.rec` with the new points `new`; the kept
+    /// particles and the points are in `b.out` after it. `packed`: `b.packed` already holds
+    /// `b.rec`'s records (from [`Open::reads`]).
     pub fn run(
         &mut self,
         cx: &OpenContext,
         n: u32,
-        points: &[BufferPoint],
-        ids: &[(Kind, u32)],
+        new: NewPoints,
         packed: bool,
         b: OpenBuffers,
     ) -> Result<Update, GpuError> {
@@ -164,6 +183,7 @@ impl Open {
             pack,
             open,
         } = *cx;
+        let NewPoints { t, points, ids } = new;
         let (rec, aux) = point_records(model, open, points, ids);
         let m = points.len() as u32;
         self.reserve(dev, rec.len(), aux.len());
@@ -174,6 +194,9 @@ impl Open {
                 .write_buffer(&self.aux, 0, bytemuck::cast_slice(&aux));
         }
         let mut enc = encoder(dev, "open update");
+        if let Some(f) = self.inflow.as_mut() {
+            f.record(dev, &mut enc, t, points, &self.points);
+        }
         // The densities read the fluid where the step left it.
         if !packed {
             pack.record(dev, &mut enc, model, n, b.rec, b.packed);
@@ -200,7 +223,8 @@ impl Open {
 
     /// Bytes the update's own buffers hold (the points' records and mirrors).
     pub fn bytes(&self) -> u64 {
-        self.points.size() + self.aux.size()
+        let inflow = self.inflow.as_ref().map_or(0, |f| f.bytes());
+        self.points.size() + self.aux.size() + inflow
     }
 
     fn reserve(&mut self, dev: &Device, rec: usize, aux: usize) {

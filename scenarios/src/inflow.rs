@@ -5,11 +5,12 @@ use crate::scene::Scene;
 use crate::scene_open::{BufferDensity, Inlet, OutletLevel, OutletVelocity, WaveOrder, WaveSpec};
 use crate::validate::SceneError;
 use sph_core::open::{
-    ramp_factor, DensityRule, LevelControl, LevelRule, Still, VelocityRule, Zone,
+    ramp_factor, DensityRule, InflowMode, InflowModes, LevelControl, LevelRule, ModeStretching,
+    Still, VelocityRule, Zone,
 };
 use sph_core::{Inflow, Model};
 use std::sync::Arc;
-use waves::{FocusedGroup, Order, PaperCase, RegularWave, TimeSeriesWave, WaveModel};
+use waves::{FocusedGroup, Order, PaperCase, RegularWave, Stretching, TimeSeriesWave, WaveModel};
 
 /// A wave model in scene coordinates: z shifted by the still-water level, a start-up ramp,
 /// and an optional uniform current (the return flow that cancels a regular wave's drift).
@@ -33,6 +34,37 @@ impl Inflow for WaveInflow {
 
     fn uniform_along(&self, axis: usize) -> bool {
         axis == 1 && !self.wave.varies_along_y()
+    }
+
+    fn modes(&self) -> Option<InflowModes> {
+        let m = self.wave.modes()?;
+        Some(InflowModes {
+            swl: self.swl,
+            depth: m.depth,
+            dir: m.dir,
+            xi_ref: m.xi_ref,
+            reference_time: m.reference_time,
+            stretching: match m.stretching {
+                Stretching::None => ModeStretching::None,
+                Stretching::Vertical => ModeStretching::Vertical,
+                Stretching::Extrapolation => ModeStretching::Extrapolation,
+                Stretching::Wheeler => ModeStretching::Wheeler,
+            },
+            modes: m
+                .modes
+                .iter()
+                .filter(|q| q.velocity != 0.0)
+                .map(|q| InflowMode {
+                    kappa: q.kappa,
+                    omega: q.omega,
+                    phase: q.phase,
+                    velocity: q.velocity,
+                    second: q.second,
+                })
+                .collect(),
+            ramp: self.ramp,
+            current: self.current,
+        })
     }
 }
 

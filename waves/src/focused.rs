@@ -300,6 +300,9 @@ impl WaveModel for FocusedGroup {
     fn varies_along_y(&self) -> bool {
         self.wave.varies_along_y()
     }
+    fn modes(&self) -> Option<crate::modes::Modes> {
+        self.wave.modes()
+    }
 }
 
 #[cfg(test)]

@@ -11,6 +11,8 @@
 //! - the paper's focused wave groups (Gaussian amplitude spectrum, Yang et al. 2024
 //!   Eq. 11–12) and its six Table 1 cases ([`focused`], [`paper_cases`]);
 //! - kinematics above the still-water level ([`stretching`]);
+//! - any of these long-crested fields written out as a flat sum of modes, for a consumer
+//!   that evaluates it itself, such as the GPU inlet ([`modes`]);
 //! - the paper-style inlet time series: η and u at a few heights in several vertical
 //!   sections, parabolic in z, linear in time and x ([`timeseries`]);
 //! - analytic reference loads on a vertical bottom-mounted surface-piercing cylinder:
@@ -34,6 +36,7 @@ mod error;
 pub mod focused;
 pub mod loads;
 mod model;
+pub mod modes;
 pub mod paper_cases;
 mod profile;
 pub mod quadrature;
@@ -47,6 +50,7 @@ pub use error::WaveError;
 pub use focused::{gaussian_spectrum, FocusedGroup, FocusedGroupBuilder, PAPER_SIGMA};
 pub use loads::{Cylinder, DiffractionTransfer, MacCamyFuchs, Morison, MorisonLoad, SurfaceLimit};
 pub use model::WaveModel;
+pub use modes::{Mode, Modes};
 pub use paper_cases::PaperCase;
 pub use regular::RegularWave;
 pub use spectral::{Component, DiagonalDifference, SpectralOptions, SpectralWave};

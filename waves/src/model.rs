@@ -44,6 +44,12 @@ pub trait WaveModel: Send + Sync {
     fn varies_along_y(&self) -> bool {
         true
     }
+
+    /// The field as a flat sum of long-crested modes ([`crate::modes`]), for a consumer
+    /// that evaluates it itself; None for a model that is not one (the default).
+    fn modes(&self) -> Option<crate::modes::Modes> {
+        None
+    }
 }
 
 // Forwarding impls so callers can hand over references and shared pointers without
@@ -65,6 +71,9 @@ macro_rules! forward_wave_model {
             }
             fn varies_along_y(&self) -> bool {
                 (**self).varies_along_y()
+            }
+            fn modes(&self) -> Option<crate::modes::Modes> {
+                (**self).modes()
             }
         }
     )*};

@@ -225,6 +225,37 @@ impl WaveModel for RegularWave {
         self.surface(self.phase_at(x, y, t))
     }
 
+    fn modes(&self) -> Option<crate::modes::Modes> {
+        let first = crate::modes::Mode {
+            kappa: self.k,
+            omega: self.omega,
+            phase: self.phase,
+            velocity: self.u1,
+            elevation: 0.5 * self.height,
+            second: false,
+        };
+        let second = crate::modes::Mode {
+            kappa: 2.0 * self.k,
+            omega: 2.0 * self.omega,
+            phase: 2.0 * self.phase,
+            velocity: self.u2,
+            elevation: self.b2,
+            second: true,
+        };
+        Some(crate::modes::Modes {
+            depth: self.depth,
+            dir: self.dir,
+            xi_ref: 0.0,
+            reference_time: 0.0,
+            stretching: self.stretching,
+            modes: if self.order == Order::Second {
+                vec![first, second]
+            } else {
+                vec![first]
+            },
+        })
+    }
+
     fn velocity(&self, x: f64, y: f64, z: f64, t: f64) -> [f64; 3] {
         let psi = self.phase_at(x, y, t);
         let eta = if self.stretching.needs_eta() {

@@ -511,6 +511,66 @@ impl SpectralWave {
         out
     }
 
+    /// The field as a flat sum of modes: the components, then per pair m ≥ n its sum mode
+    /// and its difference mode (the pair velocity coefficients, normalised for the
+    /// exponential profiles, turned back into amplitudes of C(κ, z) by 1 + e^{−2κh}; the
+    /// elevation of η₂'s cos(ψ_m ± ψ_n) recovered from e⁺ ± e⁻).
+    fn mode_sum(&self) -> crate::modes::Modes {
+        use crate::modes::Mode;
+        let h = self.depth;
+        let mut modes: Vec<Mode> = self
+            .components
+            .iter()
+            .zip(&self.k)
+            .zip(&self.u_amp)
+            .map(|((c, &k), &u)| Mode {
+                kappa: k,
+                omega: c.omega,
+                phase: c.phase,
+                velocity: u,
+                elevation: c.amplitude,
+                second: false,
+            })
+            .collect();
+        if let Some(p) = &self.pairs {
+            let unnorm = |kappa: f64| 1.0 + (-2.0 * kappa * h).exp();
+            for m in 0..self.components.len() {
+                for j in 0..=m {
+                    let i = m * (m + 1) / 2 + j;
+                    let (pm, pj) = (self.components[m].phase, self.components[j].phase);
+                    let (e_s, e_d) = (
+                        0.5 * (p.eta_plus[i] + p.eta_minus[i]),
+                        0.5 * (p.eta_plus[i] - p.eta_minus[i]),
+                    );
+                    modes.push(Mode {
+                        kappa: p.kappa_sum[i],
+                        omega: p.omega_sum[i],
+                        phase: pm + pj,
+                        velocity: p.vel_sum[i] * unnorm(p.kappa_sum[i]),
+                        elevation: e_s,
+                        second: true,
+                    });
+                    modes.push(Mode {
+                        kappa: p.kappa_diff[i],
+                        omega: p.omega_diff[i],
+                        phase: pm - pj,
+                        velocity: p.vel_diff[i] * unnorm(p.kappa_diff[i]),
+                        elevation: e_d,
+                        second: true,
+                    });
+                }
+            }
+        }
+        crate::modes::Modes {
+            depth: h,
+            dir: self.dir,
+            xi_ref: self.xi_ref,
+            reference_time: self.opts.reference_time,
+            stretching: self.opts.stretching,
+            modes,
+        }
+    }
+
     /// Velocity potential φ (m²/s) without stretching, for the boundary-condition tests.
     #[cfg(test)]
     pub(crate) fn potential(&self, x: f64, y: f64, z: f64, t: f64) -> f64 {
@@ -565,6 +625,10 @@ impl WaveModel for SpectralWave {
     // y enters only as y sin β.
     fn varies_along_y(&self) -> bool {
         self.dir[1] != 0.0
+    }
+
+    fn modes(&self) -> Option<crate::modes::Modes> {
+        Some(self.mode_sum())
     }
 
     fn acceleration(&self, x: f64, y: f64, z: f64, t: f64) -> [f64; 3] {

@@ -14,12 +14,14 @@
 
 mod balance;
 mod density;
+mod modes;
 mod radiating;
 mod reads;
 mod update;
 mod zone;
 
 pub use balance::{MassBalance, OpenState};
+pub use modes::{InflowMode, InflowModes, ModeStretching};
 pub use reads::{PointSums, Requests, ZoneReads};
 pub use update::BufferPoint;
 pub use zone::{DensityRule, LevelControl, LevelRule, VelocityRule, Zone};
@@ -43,6 +45,11 @@ pub trait Inflow: Send + Sync {
     /// many). False unless an implementation knows.
     fn uniform_along(&self, _axis: usize) -> bool {
         false
+    }
+    /// The velocity as a sum of modes, for a backend that evaluates it itself; None (the
+    /// default) where the inflow is not one.
+    fn modes(&self) -> Option<InflowModes> {
+        None
     }
 }
 
@@ -178,14 +185,19 @@ impl OpenBoundaries {
     /// ([`OpenBoundaries::reads_from`]), advancing the rows, for a backend that takes their
     /// densities, removes the crossed fluid and puts them down itself; give each its kind
     /// and id with [`OpenBoundaries::assign_ids`].
+    ///
+    /// `deferred[z]`: zone z imposes its inflow's velocity and the backend evaluates it at
+    /// the points itself (from [`Inflow::modes`]); its points then carry only the level
+    /// control's extra normal velocity, the rows still advance with the inflow's own.
     pub fn points(
         &self,
         model: &Model,
         state: &mut State,
         reads: &[ZoneReads],
         dt: f64,
+        deferred: &[bool],
     ) -> Vec<BufferPoint> {
-        update::plan(self, model, state, reads, dt)
+        update::plan(self, model, state, reads, dt, deferred)
     }
 
     /// A point's density where no fluid is in reach (hydrostatic under its level), and

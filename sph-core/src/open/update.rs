@@ -65,7 +65,7 @@ pub(super) fn regenerate(
 ) {
     let grid = near.map(|(g, _)| g);
     let reads = super::reads::from_grid(ob, model, grid, &state.particles, state.time);
-    let points = plan(ob, model, state, &reads, dt);
+    let points = plan(ob, model, state, &reads, dt, &[]);
     let rho = densities(ob, model, near, &points);
     let removed = remove_crossed(ob, model, &mut state.particles);
     book_removed(&mut state.open, &removed);
@@ -83,6 +83,7 @@ pub(super) fn plan(
     state: &mut State,
     reads: &[ZoneReads],
     dt: f64,
+    deferred: &[bool],
 ) -> Vec<BufferPoint> {
     let open = &mut state.open;
     // Checkpoints written before the per-zone books have none.
@@ -106,6 +107,8 @@ pub(super) fn plan(
             dt,
             extra,
             base: open.buffer_base + ob.id_offset[zi],
+            deferred: deferred.get(zi).copied().unwrap_or(false)
+                && zone.velocity == VelocityRule::Imposed,
         };
         points.extend(rows.points(&ob.rows[zi], &mut open.phase[zi]));
     }
@@ -124,6 +127,8 @@ struct Rows<'a> {
     extra: f64,
     /// The id of the zone's first buffer point.
     base: u32,
+    /// The points' imposed velocity is left to the backend (all but `extra`).
+    deferred: bool,
 }
 
 impl Rows<'_> {
@@ -229,7 +234,13 @@ impl Rows<'_> {
             if x[2] >= lv {
                 return;
             }
-            let v = velocity(x, t);
+            let v = if self.deferred {
+                let mut v = [0.0; 3];
+                v[zone.axis] = self.extra;
+                v
+            } else {
+                velocity(x, t)
+            };
             out.push(BufferPoint {
                 zone: self.zi,
                 x,
