@@ -286,3 +286,45 @@ fn laterally_uniform_inflow_copies_rows_bit_for_bit() {
     assert_eq!(a.open.phase, b.open.phase);
     assert_eq!(a.open.balance, b.open.balance);
 }
+
+/// The contract with a backend that evaluates the inflow itself: a deferred zone lays the
+/// same points (positions, levels, ids, the rows advanced alike) and each carries only the
+/// level control's extra normal velocity, so that adding the inflow's velocity there gives
+/// the evaluated point's. Reference: the undeferred update of the same state.
+#[test]
+fn a_deferred_zone_leaves_only_the_extra_velocity() {
+    let m = model();
+    let mut z = inlet(0.3, 0.15);
+    z.level_control = Some(LevelControl {
+        tau: 0.2,
+        filter: 1e-3,
+        cross_section: 0.2,
+    });
+    let ob = OpenBoundaries::new(&m, vec![z]).unwrap();
+    let mut st = State::default();
+    ob.init(&m, &mut st);
+    // A deficit, so that the control's extra velocity is not zero.
+    st.removed_out_of_domain = 12;
+    st.time = 0.05;
+    let reads = ob.reads_from(&m, st.time, &[], &[]);
+    let mut other = st.clone();
+    let full = ob.points(&m, &mut st, &reads, 1e-3, &[false]);
+    let deferred = ob.points(&m, &mut other, &reads, 1e-3, &[true]);
+    assert_eq!(st.open.phase, other.open.phase);
+    assert_eq!(full.len(), deferred.len());
+    assert!(!full.is_empty());
+    let extra = deferred[0].v[0];
+    assert!(extra > 0.0, "the control adds a current ({extra})");
+    for (a, b) in full.iter().zip(&deferred) {
+        assert_eq!(
+            (a.x, a.mirror, a.level, a.id),
+            (b.x, b.mirror, b.level, b.id)
+        );
+        assert_eq!(b.v, [extra, 0.0, 0.0]);
+        assert!(
+            (a.v[0] - (0.3 + extra)).abs() < 1e-6,
+            "{} against {extra}",
+            a.v[0]
+        );
+    }
+}
