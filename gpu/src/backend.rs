@@ -75,6 +75,9 @@ pub fn unsupported(model: &Model, open: Option<&OpenBoundaries>) -> Option<Strin
             ));
         }
     }
+    if model.wall_law.is_some() {
+        return Some("the wall law (physics.mdbc_slip = \"wall_law\")".into());
+    }
     if model.damping.len() > MAX_ZONES {
         return Some(format!(
             "more than {MAX_ZONES} damping zones (the scene has {})",

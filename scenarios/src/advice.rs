@@ -21,9 +21,9 @@ pub fn advice(scene: &Scene) -> Vec<String> {
             "physics.mdbc_slip is {}: wall pressures near the bed after an impact depend on \
              the wall's slip, and no setting reads them all within 10% of measurements: on \
              the dambreak-lobovsky-2d scene (H/dp 75) the quasi-steady load at 3 / 30 / 80 mm \
-             reads {NO_SLIP} with \"no_slip\" and {FREE_SLIP} with \"free_slip\" against \
-             Lobovsky et al. (2014); run both to bracket the load (docs/validation.md, Impact \
-             pressure on a wall)",
+             reads {NO_SLIP} with \"no_slip\", {WALL_LAW} with \"wall_law\" and {FREE_SLIP} \
+             with \"free_slip\" against Lobovsky et al. (2014); run \"no_slip\" and \
+             \"free_slip\" to bracket the load (docs/validation.md, Impact pressure on a wall)",
             slip_name(ph.mdbc_slip)
         ));
     }
@@ -35,7 +35,8 @@ pub fn advice(scene: &Scene) -> Vec<String> {
         .inlet
         .as_ref()
         .is_some_and(|i| !matches!(i.wave, WaveSpec::Still));
-    if sheet && waves && ph.walls == WallKind::Mdbc && ph.mdbc_slip != Slip::FreeSlip {
+    let sheared = matches!(ph.mdbc_slip, Slip::NoSlip | Slip::WallVelocity);
+    if sheet && waves && ph.walls == WallKind::Mdbc && sheared {
         // Measured on scenes/beach-2d.json against linear shoaling (docs/meshes.md).
         out.push(format!(
             "physics.mdbc_slip is {}: waves made at the inlet run over a bed sheet, and the \
@@ -53,6 +54,7 @@ pub fn advice(scene: &Scene) -> Vec<String> {
 /// (`dam-break-lobovsky`, full tier, H/dp 75).
 const NO_SLIP: &str = "-2 / -25 / -15%";
 const FREE_SLIP: &str = "+56 / +38 / -32%";
+const WALL_LAW: &str = "+35 / +25 / -24%";
 
 /// The setting as a scene file spells it, quoted.
 fn slip_name(s: Slip) -> String {
@@ -66,7 +68,12 @@ mod tests {
     #[test]
     fn transducers_on_mdbc_walls_are_told_the_slip_brackets_the_load() {
         let mut scene = crate::builtin::resolve("dambreak-impact-2d").unwrap();
-        for slip in [Slip::FreeSlip, Slip::NoSlip, Slip::WallVelocity] {
+        for slip in [
+            Slip::FreeSlip,
+            Slip::NoSlip,
+            Slip::WallVelocity,
+            Slip::WallLaw,
+        ] {
             scene.physics.mdbc_slip = slip;
             let a = advice(&scene);
             assert_eq!(a.len(), 1);

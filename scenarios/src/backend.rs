@@ -86,6 +86,21 @@ mod tests {
             note.contains("does not run more than 8 damping zones"),
             "{note}"
         );
+        // The wall law is CPU-only: `auto` says so, `gpu` refuses naming the setting.
+        let mut s = crate::builtin::resolve("dambreak-lobovsky-2d").unwrap();
+        s.physics.mdbc_slip = crate::scene::Slip::WallLaw;
+        for backend in [BackendKind::Auto, BackendKind::Gpu] {
+            s.physics.backend = backend;
+            let built = crate::build::build(&s, Some(0.02)).unwrap();
+            let said = match compute(&built) {
+                Ok((_, note)) => note.unwrap(),
+                Err(e) => e.to_string(),
+            };
+            assert!(
+                said.contains("the wall law") || said.contains("on this machine"),
+                "{backend:?}: {said}"
+            );
+        }
     }
 
     /// `cpu` is the CPU backend, with no note.

@@ -123,7 +123,7 @@ fn model(scene: &Scene, g: &Generated) -> Model {
         WallKind::Mdbc => WallTreatment::Mdbc {
             slip: match ph.mdbc_slip {
                 Slip::NoSlip => WallSlip::NoSlip,
-                Slip::FreeSlip => WallSlip::FreeSlip,
+                Slip::FreeSlip | Slip::WallLaw => WallSlip::FreeSlip,
                 Slip::WallVelocity => WallSlip::WallVelocity,
             },
             corrector: ph.mdbc_corrector,
@@ -167,6 +167,12 @@ fn model(scene: &Scene, g: &Generated) -> Model {
                 vertical_only: z.vertical_only,
             })
             .collect(),
+        wall_law: (ph.walls == WallKind::Mdbc && ph.mdbc_slip == Slip::WallLaw).then_some(
+            sph_core::WallLaw {
+                roughness: ph.wall_roughness,
+                nu: ph.wall_nu,
+            },
+        ),
         ghost: g
             .walls
             .iter()

@@ -112,6 +112,9 @@ pub enum Slip {
     FreeSlip,
     /// Wall velocity seen by the fluid is the wall's own (zero for fixed walls).
     WallVelocity,
+    /// Free slip for the viscous term, and the wall's shear from the log law of the wall
+    /// with `wall_roughness` and `wall_nu` (`sph_core::wall_law`).
+    WallLaw,
 }
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -138,6 +141,10 @@ pub struct Physics {
     pub delta: f64,
     pub walls: WallKind,
     pub mdbc_slip: Slip,
+    /// The walls' equivalent sand roughness k_s (m) for `mdbc_slip` = `wall_law`; 0: smooth.
+    pub wall_roughness: f64,
+    /// The fluid's molecular kinematic viscosity (m²/s) for `mdbc_slip` = `wall_law`.
+    pub wall_nu: f64,
     /// Refresh mDBC walls before the corrector too (else it reuses the predictor's).
     pub mdbc_corrector: bool,
     /// Initial fluid density from hydrostatics (surface at each block's top).
@@ -191,6 +198,8 @@ impl Default for Physics {
             delta: 0.1,
             walls: WallKind::Mdbc,
             mdbc_slip: Slip::NoSlip,
+            wall_roughness: 0.0,
+            wall_nu: 1.0e-6,
             mdbc_corrector: true,
             hydrostatic_init: true,
             rho_min_ratio: 0.7,

@@ -203,6 +203,25 @@ fn physics(p: &crate::scene::Physics) -> Result<(), SceneError> {
         "0 ≤ nu ≤ 10 m²/s",
     )?;
     range(
+        "physics.wall_nu",
+        p.wall_nu,
+        p.wall_nu > 0.0 && p.wall_nu <= 1e-2,
+        "0 < wall_nu ≤ 0.01 m²/s (water: 1.0e-6)",
+    )?;
+    range(
+        "physics.wall_roughness",
+        p.wall_roughness,
+        (0.0..=0.1).contains(&p.wall_roughness),
+        "0 ≤ wall_roughness ≤ 0.1 m (0: a smooth wall)",
+    )?;
+    if p.mdbc_slip == crate::scene::Slip::WallLaw && p.walls != crate::scene::WallKind::Mdbc {
+        return Err(SceneError::Range {
+            field: "physics.mdbc_slip".into(),
+            value: "\"wall_law\"".into(),
+            allowed: "\"wall_law\" only with walls \"mdbc\" (the law finds the wall's surface from the ghosts)".into(),
+        });
+    }
+    range(
         "physics.delta",
         p.delta,
         (0.0..=1.0).contains(&p.delta),
@@ -551,5 +570,32 @@ mod tests {
         let t = MIN.replace("\"max\":[1,0,1]", "\"max\":[-1,0,1]");
         let e = parse(&t).unwrap_err().to_string();
         assert!(e.contains("fluid[0].box.max[0]"), "{e}");
+    }
+
+    #[test]
+    fn the_wall_law_is_checked_field_by_field() {
+        let with = |ph: &str| {
+            MIN.replace(
+                "\"end_time\":1",
+                &format!("\"end_time\":1,\"physics\":{{{ph}}}"),
+            )
+        };
+        parse(&with(r#""mdbc_slip":"wall_law","wall_roughness":0.001"#)).unwrap();
+        for (ph, field, allowed) in [
+            (r#""wall_nu":0"#, "physics.wall_nu", "0 < wall_nu"),
+            (
+                r#""wall_roughness":-1e-3"#,
+                "physics.wall_roughness",
+                "0 ≤ wall_roughness",
+            ),
+            (
+                r#""walls":"dbc","mdbc_slip":"wall_law""#,
+                "physics.mdbc_slip",
+                "only with walls \"mdbc\"",
+            ),
+        ] {
+            let e = parse(&with(ph)).unwrap_err().to_string();
+            assert!(e.contains(field) && e.contains(allowed), "{ph}: {e}");
+        }
     }
 }

@@ -231,6 +231,12 @@ impl Grid {
         });
     }
 
+    /// True when every particle of the index range [start, end) is fluid.
+    #[inline]
+    pub fn all_fluid(&self, start: usize, end: usize) -> bool {
+        (self.fluid_before[end] - self.fluid_before[start]) as usize == end - start
+    }
+
     /// True when the index range [start, end) holds a fluid particle.
     #[inline]
     pub fn has_fluid(&self, start: usize, end: usize) -> bool {
@@ -416,6 +422,7 @@ mod tests {
             },
             damping: vec![],
             ghost: vec![],
+            wall_law: None,
         }
     }
 

@@ -42,6 +42,7 @@ pub mod transducer;
 #[cfg(target_arch = "x86_64")]
 mod v16;
 mod v8;
+pub mod wall_law;
 
 pub use bodies::{BodyFailure, BodyMotion, Stage};
 pub use compute::{Compute, Forces};
@@ -53,7 +54,7 @@ pub use grid::Grid;
 pub use guard::{Instability, InstabilityKind};
 pub use isa::Isa;
 pub use kernel::Wendland;
-pub use model::{Aabb, Diffusion, Dim, Model, WallSlip, WallTreatment};
+pub use model::{Aabb, Diffusion, Dim, Model, WallLaw, WallSlip, WallTreatment};
 pub use open::{
     BufferPoint, Inflow, LevelControl, MassBalance, OpenBoundaries, OpenState, PointSums, Requests,
     Zone, ZoneReads,

@@ -94,6 +94,16 @@ impl WallTreatment {
     }
 }
 
+/// A turbulent wall law at mDBC walls (`crate::wall_law`): the walls' viscous term sees a
+/// free-slip velocity and the wall's shear on the fluid comes from the log law of the wall.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct WallLaw {
+    /// Equivalent sand roughness k_s (m); 0: a smooth wall.
+    pub roughness: f64,
+    /// The fluid's molecular kinematic viscosity (m²/s).
+    pub nu: f64,
+}
+
 /// Limits of the instability guard.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct GuardLimits {
@@ -130,6 +140,9 @@ pub struct Model {
     /// Mirror vector x_ghost − x_wall of each wall particle, indexed by particle id
     /// (wall ids are 0..n_wall); zero where no ghost applies (keeps ρ0).
     pub ghost: Vec<[f32; 3]>,
+    /// The walls' shear from a wall law (with a free-slip `WallSlip`), or None.
+    #[serde(default)]
+    pub wall_law: Option<WallLaw>,
 }
 
 impl Model {

@@ -71,13 +71,9 @@ impl Cpu {
                 return;
             }
             self.cols.fill_sources(model, p);
-            let ghost = match self.ghost.is_empty() {
-                true => &model.ghost,
-                false => &self.ghost,
-            };
             mdbc::refresh_walls(
                 model,
-                ghost,
+                ghosts(&self.ghost, model),
                 &self.grid,
                 &self.cols,
                 p,
@@ -88,6 +84,15 @@ impl Cpu {
                 mdbc::Sums::Lanes(crate::isa::Isa::detect()),
             );
         }
+    }
+}
+
+/// The mirror vectors by particle id: `turned` (the model's with moving bodies' turned) once
+/// bodies have been placed, else the model's.
+fn ghosts<'a>(turned: &'a [[f32; 3]], model: &'a Model) -> &'a [[f32; 3]] {
+    match turned.is_empty() {
+        true => &model.ghost,
+        false => turned,
     }
 }
 
@@ -137,6 +142,10 @@ impl Compute for Cpu {
         equation_of_state(model, p, &mut self.press);
         self.cols.fill_state(model, p, &self.press, &self.visc_vel);
         interact(model, &self.grid, &self.cols, &mut self.deriv);
+        if let Some(law) = model.wall_law {
+            let ghost = ghosts(&self.ghost, model);
+            crate::wall_law::apply(model, law, &self.grid, ghost, p, &mut self.deriv);
+        }
         let (dt, pairs) = dt_estimate(model, p, &self.deriv);
         Forces { dt, pairs }
     }

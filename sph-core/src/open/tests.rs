@@ -49,6 +49,7 @@ pub(crate) fn model() -> Model {
         },
         damping: vec![],
         ghost: vec![],
+        wall_law: None,
     }
 }
 
