@@ -27,9 +27,9 @@
 //! measured load at 150, and the 80 mm impulse is lost in the ringing;
 //! with `free_slip` (reported in the full tier) the 3 mm load reads +56% at H/dp 75, the converged
 //! 2-D solution's (De Courcy et al. 2024), so the experiment sits between the two walls
-//! (docs/validation.md). With `wall_law` (a smooth wall's log law for the wall's shear; full
-//! tier, H/dp 75) the arrival is the measured one (bounded ±0.2 as the default's) and the
-//! loads lie between the other two walls' (reported).
+//! (docs/validation.md). With `wall_law` (a smooth wall's log law for the wall's shear; fast
+//! tier H/dp 37.5, full tier 75) the arrival is the measured one (bounded ±0.2 as the
+//! default's) and the loads lie between the other two walls' (reported).
 
 use super::impact::{impact, normalised, reference, Impact};
 use super::{completed, pct, Case};
@@ -47,7 +47,7 @@ pub const CASE: Case = Case {
     run,
 };
 
-const FAST: &str = "H/dp 37.5, CFL 0.4, to T = 5.25; 3 mm: arrival ±0.2, quasi-steady (T 3.2–5.2) within 5%; 30 and 80 mm and the impulses guarded";
+const FAST: &str = "H/dp 37.5, CFL 0.4, to T = 5.25; 3 mm: arrival ±0.2, quasi-steady (T 3.2–5.2) within 5%; 30 and 80 mm and the impulses guarded; wall_law its arrival ±0.2";
 const FULL: &str = "H/dp 37.5, 75 and 150, to T = 5.25; 3 mm: arrival ±0.2, quasi-steady within 5%; the rest guarded; free_slip at H/dp 75 reported, wall_law at H/dp 75 its arrival ±0.2";
 
 const H: f64 = 0.3;
@@ -141,30 +141,35 @@ fn run(tier: Tier) -> CaseReport {
             Some(bounds(tier, ratio)),
         );
     }
-    if tier == Tier::Full {
-        // The wall without the artificial viscosity's shear, for the record of where the
-        // experiment lies between the two, and the smooth wall's log law in its place.
-        for (slip, tag) in [(Slip::FreeSlip, "free_slip"), (Slip::WallLaw, "wall_law")] {
-            let mut scene = scene.clone();
-            scene.physics.mdbc_slip = slip;
-            let r = run_scene(
-                &scene,
-                Some(H / 75.0),
-                Some(until),
-                &format!("lobovsky-{tag}"),
-            );
-            if !completed(&mut c, &r) {
-                continue;
-            }
-            // The wall law's shear sets the surge's arrival: bounded as the default's is.
-            let arrival = Bound::Within(-0.2, 0.2);
-            let b = (slip == Slip::WallLaw).then(|| {
-                let mut b = [[Bound::Report; 3]; 3];
-                b[0][0] = arrival;
-                b
-            });
-            figures(&mut c, &format!("H/dp 75, {tag}"), &r, &e, b);
+    // The wall without the artificial viscosity's shear, for the record of where the
+    // experiment lies between the two, and the smooth wall's log law in its place.
+    let others: &[(Slip, &str, f64)] = tier.pick(
+        &[(Slip::WallLaw, "wall_law", 37.5)],
+        &[
+            (Slip::FreeSlip, "free_slip", 75.0),
+            (Slip::WallLaw, "wall_law", 75.0),
+        ],
+    );
+    for &(slip, tag, ratio) in others {
+        let mut scene = scene.clone();
+        scene.physics.mdbc_slip = slip;
+        let r = run_scene(
+            &scene,
+            Some(H / ratio),
+            Some(until),
+            &format!("lobovsky-{tag}"),
+        );
+        if !completed(&mut c, &r) {
+            continue;
         }
+        // The wall law's shear sets the surge's arrival: bounded as the default's is.
+        let arrival = Bound::Within(-0.2, 0.2);
+        let b = (slip == Slip::WallLaw).then(|| {
+            let mut b = [[Bound::Report; 3]; 3];
+            b[0][0] = arrival;
+            b
+        });
+        figures(&mut c, &format!("H/dp {ratio}, {tag}"), &r, &e, b);
     }
     c.finish()
 }
