@@ -17,13 +17,12 @@ const SOURCE: &str = include_str!("inflow.wgsl");
 
 /// A zone's modes as the device sums them.
 struct ZoneModes {
+    /// The first-order modes first, then the second-order ones.
     modes: InflowModes,
+    n_first: usize,
     /// ξ at the zone's plane (the middle of its lateral range), where the phases are taken.
     xi0: f64,
-    /// Indices of the first-order modes, then of the second-order ones.
-    order: Vec<usize>,
-    n_first: usize,
-    /// Per mode in `order`: U / (1 + e^{−2κh}) and tanh κh.
+    /// Per mode: U / (1 + e^{−2κh}) and tanh κh.
     amp: Vec<[f32; 2]>,
 }
 
@@ -32,6 +31,9 @@ pub struct Inflow {
     zones: Vec<Option<ZoneModes>>,
     modes: wgpu::Buffer,
     at: wgpu::Buffer,
+    /// What a step uploads (kept to reuse their allocations): the modes' table, the points'.
+    table: Vec<[f32; 4]>,
+    points: Vec<[u32; 4]>,
 }
 
 /// The rule's code in `inflow.wgsl`.
@@ -56,16 +58,15 @@ impl Inflow {
                 if z.velocity != VelocityRule::Imposed || z.level != LevelRule::Imposed {
                     return None;
                 }
-                let modes = z.inflow.modes()?;
-                let (first, second): (Vec<usize>, Vec<usize>) =
-                    (0..modes.modes.len()).partition(|&j| !modes.modes[j].second);
-                let n_first = first.len();
-                let order: Vec<usize> = first.into_iter().chain(second).collect();
+                let mut modes = z.inflow.modes()?;
+                // A stable sort: the first-order modes, then the second-order ones.
+                modes.modes.sort_by_key(|m| m.second);
+                let n_first = modes.modes.iter().filter(|m| !m.second).count();
                 let h = modes.depth;
-                let amp = order
+                let amp = modes
+                    .modes
                     .iter()
-                    .map(|&j| {
-                        let m = &modes.modes[j];
+                    .map(|m| {
                         let e = (-2.0 * m.kappa * h).exp();
                         [(m.velocity / (1.0 + e)) as f32, (m.kappa * h).tanh() as f32]
                     })
@@ -76,9 +77,8 @@ impl Inflow {
                 let xi0 = x[0] * modes.dir[0] + x[1] * modes.dir[1];
                 Some(ZoneModes {
                     modes,
-                    xi0,
-                    order,
                     n_first,
+                    xi0,
                     amp,
                 })
             })
@@ -86,12 +86,14 @@ impl Inflow {
         if zones.iter().all(Option::is_none) {
             return None;
         }
-        let total: usize = zones.iter().flatten().map(|z| z.order.len()).sum();
+        let total: usize = zones.iter().flatten().map(|z| z.amp.len()).sum();
         Some(Inflow {
             kernel: Kernel::new(dev, "inflow", SOURCE, "main", 64),
             zones,
             modes: buffer::storage::<[f32; 4]>(dev, "inflow modes", total),
             at: buffer::storage::<[f32; 4]>(dev, "inflow points", 1),
+            table: Vec::with_capacity(total),
+            points: vec![],
         })
     }
 
@@ -117,26 +119,30 @@ impl Inflow {
         }
         // The two pad words after the kernel's n and row, then the zones.
         let mut words = vec![0u32, 0];
-        let mut table: Vec<[f32; 4]> = vec![];
-        for z in &self.zones {
+        // Per zone: the ramp's factor at t (None: the host gave the velocities).
+        let mut ramp = [None; MAX_ZONES];
+        self.table.clear();
+        for (z, f_z) in self.zones.iter().zip(&mut ramp) {
             let Some(z) = z else {
                 words.extend([0u32; 12]);
                 continue;
             };
             let m = &z.modes;
-            let phases: Vec<f64> = m.phases_at(z.xi0, t).collect();
-            let first = table.len() as u32;
-            table.extend(
-                z.order
+            let first = self.table.len() as u32;
+            self.table.extend(
+                m.modes
                     .iter()
+                    .zip(m.phases_at(z.xi0, t))
                     .zip(&z.amp)
-                    .map(|(&j, a)| [m.modes[j].kappa as f32, phases[j] as f32, a[0], a[1]]),
+                    .map(|((mode, phase), a)| [mode.kappa as f32, phase as f32, a[0], a[1]]),
             );
             let f = ramp_factor(m.ramp, t);
+            *f_z = Some(f);
+            let n = m.modes.len();
             words.extend([
                 first,
                 z.n_first as u32,
-                (z.order.len() - z.n_first) as u32,
+                (n - z.n_first) as u32,
                 rule(m.stretching),
             ]);
             words.extend(
@@ -145,31 +151,28 @@ impl Inflow {
             );
         }
         words.resize(2 + 12 * MAX_ZONES, 0);
-        let at: Vec<[u32; 4]> = points
-            .iter()
-            .map(|q| match self.zones.get(q.zone).and_then(Option::as_ref) {
-                None => [0; 4],
-                Some(z) => {
-                    let m = &z.modes;
-                    let xi = q.x[0] * m.dir[0] + q.x[1] * m.dir[1] - z.xi0;
-                    // Wheeler reads the model's own η: the level is the ramped one.
-                    let f = ramp_factor(m.ramp, t);
-                    let eta = if f > 0.0 { (q.level - m.swl) / f } else { 0.0 };
-                    let bits = |v: f64| (v as f32).to_bits();
-                    [bits(xi), bits(q.x[2] - m.swl), bits(eta), q.zone as u32 + 1]
-                }
-            })
-            .collect();
-        if (self.at.size() as usize) < at.len() * 16 {
-            self.at = buffer::storage::<[f32; 4]>(dev, "inflow points", at.len() + at.len() / 8);
+        self.points.clear();
+        self.points.extend(points.iter().map(|q| {
+            let (Some(Some(z)), Some(Some(f))) = (self.zones.get(q.zone), ramp.get(q.zone)) else {
+                return [0; 4];
+            };
+            let m = &z.modes;
+            let xi = q.x[0] * m.dir[0] + q.x[1] * m.dir[1] - z.xi0;
+            // Wheeler reads the model's own η: the level is the ramped one.
+            let eta = if *f > 0.0 { (q.level - m.swl) / f } else { 0.0 };
+            let bits = |v: f64| (v as f32).to_bits();
+            [bits(xi), bits(q.x[2] - m.swl), bits(eta), q.zone as u32 + 1]
+        }));
+        let n = self.points.len();
+        if (self.at.size() as usize) < n * 16 {
+            self.at = buffer::storage::<[f32; 4]>(dev, "inflow points", n + n / 8);
         }
         dev.queue
-            .write_buffer(&self.modes, 0, bytemuck::cast_slice(&table));
+            .write_buffer(&self.modes, 0, bytemuck::cast_slice(&self.table));
         dev.queue
-            .write_buffer(&self.at, 0, bytemuck::cast_slice(&at));
+            .write_buffer(&self.at, 0, bytemuck::cast_slice(&self.points));
         let bufs = [&self.modes, &self.at, rec];
-        self.kernel
-            .record(dev, enc, points.len() as u32, &words, &bufs);
+        self.kernel.record(dev, enc, n as u32, &words, &bufs);
     }
 
     /// Bytes its buffers hold.

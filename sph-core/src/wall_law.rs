@@ -67,17 +67,19 @@ pub fn apply(
     // A particle of the first layer (y < dp) over a wall's lattice has a wall particle
     // within √(1.5² + 0.5²) dp = 1.58 dp (the outer layer lies dp/2 inside the surface).
     let reach2 = (2.0 * dp) * (2.0 * dp);
+    // Per cell, the shear of its first-layer fluid; `walls` is each task's scratch for the
+    // cell's wall candidates (index, the image's shift), so that only cells with fluid in
+    // their first layer allocate.
     let shear: Vec<(usize, [f32; 3])> = (0..grid.n_cells())
         .into_par_iter()
         .with_min_len(64)
-        .flat_map_iter(|c| {
+        .map_init(Vec::new, |walls: &mut Vec<(usize, [f64; 3])>, c| {
             let (a0, a1) = (grid.start[c] as usize, grid.start[c + 1] as usize);
             let mut out = vec![];
             if !grid.has_fluid(a0, a1) {
-                return out.into_iter();
+                return out;
             }
-            // The cell's wall candidates: (index, the image's shift).
-            let mut walls: Vec<(usize, [f64; 3])> = vec![];
+            walls.clear();
             grid.for_each_range(grid.coords(c as u32), |range, s| {
                 if grid.all_fluid(range.start, range.end) {
                     return;
@@ -89,15 +91,16 @@ pub fn apply(
                 );
             });
             if walls.is_empty() {
-                return out.into_iter();
+                return out;
             }
             for a in (a0..a1).filter(|&a| p.kind[a] == Kind::Fluid) {
-                if let Some(acc) = on_particle(p, a, &walls, ghost, reach2, dp, law) {
+                if let Some(acc) = on_particle(p, a, walls, ghost, reach2, dp, law) {
                     out.push((a, acc));
                 }
             }
-            out.into_iter()
+            out
         })
+        .flatten_iter()
         .collect();
     for (a, acc) in shear {
         for c in 0..3 {
@@ -121,10 +124,11 @@ fn on_particle(
     let dist2 = |&(b, s): &(usize, [f64; 3])| -> f64 {
         (0..3).map(|c| (xa[c] - p.pos[b][c] - s[c]).powi(2)).sum()
     };
-    let &(b, s) = walls
+    let (_, &(b, s)) = walls
         .iter()
-        .filter(|w| dist2(w) <= reach2)
-        .min_by(|u, v| dist2(u).total_cmp(&dist2(v)))?;
+        .map(|w| (dist2(w), w))
+        .filter(|(r2, _)| *r2 <= reach2)
+        .min_by(|u, v| u.0.total_cmp(&v.0))?;
     let g = ghost[p.id[b] as usize].map(|c| c as f64);
     let len = (g[0] * g[0] + g[1] * g[1] + g[2] * g[2]).sqrt();
     let n = g.map(|c| c / len);
